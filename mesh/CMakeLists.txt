@@ -1,0 +1,5 @@
+# freerun_mesh: every .cpp below mesh/ (generators/, readers/ included).
+file(GLOB_RECURSE FREERUN_MESH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(freerun_mesh ${FREERUN_MESH_SOURCES})
+target_include_directories(freerun_mesh PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(freerun_mesh PUBLIC Eigen3::Eigen)

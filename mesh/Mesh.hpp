@@ -1,0 +1,100 @@
+#pragma once
+// The face-based polyhedral mesh (DESIGN.md "Core data structures").
+//
+// Faces are stored as a CSR list of point ids. Internal faces come first, ordered by
+// (owner, neighbour) with owner < neighbour ("upper-triangular", as OpenFOAM's polyMesh),
+// then boundary faces grouped by patch in patch order. The face normal points out of the
+// owner cell. Periodic (cyclic) face pairs are merged into single internal faces whose
+// neighbour cell centre is shifted by the period; the original two patches survive as
+// zero-size patch entries of type `cyclic` so decks and writers still see them.
+// Geometry is structure-of-arrays and is recomputed only when the mesh moves.
+
+#include <Eigen/Dense>
+#include <cstdint>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace freerun::mesh {
+
+using Vec3 = Eigen::Vector3d;
+using Label = std::int32_t;
+
+enum class PatchType { patch, wall, symmetry, empty, cyclic };
+
+const char* toString(PatchType t);
+/// Parses "patch", "wall", "symmetry"/"symmetryPlane", "empty", "cyclic"; throws MeshError.
+PatchType patchTypeFromString(const std::string& s);
+
+struct Patch {
+    std::string name;
+    PatchType type = PatchType::patch;
+    Label start = 0; ///< first face id
+    Label size = 0;  ///< number of faces (0 for a merged cyclic patch)
+};
+
+/// A pair of periodic patches merged into internal faces.
+struct CyclicPair {
+    std::string patchA, patchB;
+    Vec3 separation = Vec3::Zero();     ///< x_B = x_A + separation
+    std::vector<Label> faces;           ///< internal face ids
+    std::vector<std::uint8_t> ownerOnA; ///< 1 if the stored face (owner side) lies on patch A
+    /// Point lists of the partner face (the side not stored), for writers.
+    std::vector<Label> shadowOffsets{0}, shadowPoints;
+};
+
+struct CellZone {
+    std::string name;
+    std::vector<Label> cells;
+};
+
+class MeshError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+class Mesh {
+public:
+    // ---- topology
+    std::vector<Vec3> points;
+    std::vector<Label> faceOffsets{0}; ///< size nFaces+1
+    std::vector<Label> facePoints;
+    std::vector<Label> owner;     ///< size nFaces
+    std::vector<Label> neighbour; ///< size nInternalFaces
+    Label nCells = 0;
+    std::vector<Patch> patches;
+    std::vector<CellZone> zones;
+    std::vector<CyclicPair> cyclics;
+    /// 2 for a one-cell-thick mesh with `empty` patches (the empty direction is `emptyAxis`).
+    int dimension = 3;
+
+    // ---- geometry (computeGeometry)
+    std::vector<Vec3> Cf;       ///< face centres
+    std::vector<Vec3> Sf;       ///< face area vectors (out of the owner)
+    std::vector<double> magSf;  ///< |Sf|
+    std::vector<Vec3> C;        ///< cell centres
+    std::vector<double> V;      ///< cell volumes
+    std::vector<double> weight; ///< owner interpolation weight (internal); 1 on boundary
+    std::vector<Vec3> delta;    ///< owner centre to neighbour centre (internal), to Cf (boundary)
+    std::vector<Vec3> neighbourShift; ///< per internal face: add to C[neighbour] (periodic image)
+
+    Label nFaces() const { return static_cast<Label>(owner.size()); }
+    Label nInternalFaces() const { return static_cast<Label>(neighbour.size()); }
+    std::span<const Label> face(Label f) const {
+        return {facePoints.data() + faceOffsets[f],
+                static_cast<std::size_t>(faceOffsets[f + 1] - faceOffsets[f])};
+    }
+    const Patch& patch(const std::string& name) const;
+    int patchIndex(const std::string& name) const; ///< -1 if absent
+    /// Which patch a boundary face belongs to.
+    int patchOfFace(Label f) const;
+
+    /// Face centres/areas, cell centres/volumes, weights, deltas.
+    void computeGeometry();
+    /// Topology consistency (sizes, ranges, ordering, closed cells); throws MeshError.
+    void checkTopology() const;
+    double totalVolume() const;
+};
+
+} // namespace freerun::mesh

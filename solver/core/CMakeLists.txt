@@ -1,0 +1,1 @@
+# core: added by the core-solver work

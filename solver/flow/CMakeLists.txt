@@ -1,0 +1,1 @@
+# flow: added by the core-solver work

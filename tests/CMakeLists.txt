@@ -1,0 +1,36 @@
+# Every tests/<dir>/test_*.cpp is one GoogleTest executable labelled <dir>
+# (unit, verification), linked against all freerun libraries. A test that must carry
+# extra labels (slow, mpi) lists them in a line "// ctest-labels: slow" in its source.
+set(FREERUN_TEST_LIBS freerun_mesh freerun_io)
+foreach(lib freerun_solver_core freerun_flow)
+  if(TARGET ${lib})
+    list(APPEND FREERUN_TEST_LIBS ${lib})
+  endif()
+endforeach()
+
+function(freerun_add_tests dir label)
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/test_*.cpp)
+  foreach(src ${srcs})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE ${FREERUN_TEST_LIBS} GTest::gtest_main)
+    target_compile_definitions(${name} PRIVATE
+      FREERUN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+      FREERUN_BINARY_DIR="${PROJECT_BINARY_DIR}"
+      FREERUN_EXE="$<TARGET_FILE:freerun>")
+    add_dependencies(${name} freerun)
+    file(STRINGS ${src} extra REGEX "^// ctest-labels:")
+    set(labels ${label})
+    if(extra)
+      string(REGEX REPLACE "^// ctest-labels:[ ]*" "" extra "${extra}")
+      string(REPLACE " " ";" extra "${extra}")
+      list(APPEND labels ${extra})
+    endif()
+    add_test(NAME ${name} COMMAND ${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(${name} PROPERTIES LABELS "${labels}")
+  endforeach()
+endfunction()
+
+freerun_add_tests(unit unit)
+freerun_add_tests(verification verification)
+freerun_add_tests(cases verification)
