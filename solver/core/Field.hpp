@@ -1,0 +1,75 @@
+#pragma once
+// Cell-centred fields with their boundary-face values and per-patch boundary conditions.
+//
+// Boundary values live in one contiguous array indexed by (face - nInternalFaces), so a
+// patch is the slice [patch.start - nInternal, + patch.size). Each patch carries one
+// condition kind; operators switch on the kind once per patch, never per face.
+
+#include "Types.hpp"
+
+#include <string>
+#include <vector>
+
+namespace freerun::core {
+
+enum class BcKind {
+    fixedValue,   ///< value given per face
+    zeroGradient, ///< value = cell value
+    symmetry, ///< vectors: normal component zero, tangential zero gradient; scalars: zero gradient
+    empty,    ///< the 2D direction: no flux, skipped by all operators
+    inletOutlet, ///< zero gradient for outflow; for inflow the fixed `value` (backflow guard)
+};
+
+template <class T> struct PatchField {
+    BcKind kind = BcKind::zeroGradient;
+    std::vector<T> value; ///< fixed values (fixedValue, inletOutlet inflow), one per face
+};
+
+template <class T> class VolField {
+    std::string name_;
+    const Mesh* mesh_ = nullptr;
+
+public:
+    VolField() = default;
+    VolField(std::string name, const Mesh& mesh, const T& init = zero<T>())
+        : name_(std::move(name)), mesh_(&mesh), cells(static_cast<std::size_t>(mesh.nCells), init),
+          boundary(static_cast<std::size_t>(mesh.nFaces() - mesh.nInternalFaces()), init),
+          patches(mesh.patches.size()) {
+        for (std::size_t p = 0; p < mesh.patches.size(); ++p) {
+            patches[p].value.assign(static_cast<std::size_t>(mesh.patches[p].size), init);
+            if (mesh.patches[p].type == mesh::PatchType::empty) patches[p].kind = BcKind::empty;
+        }
+    }
+
+    const std::string& name() const { return name_; }
+    const Mesh& mesh() const { return *mesh_; }
+
+    std::vector<T> cells;    ///< one value per cell
+    std::vector<T> boundary; ///< one value per boundary face
+    std::vector<PatchField<T>> patches;
+
+    T& bface(Label f) { return boundary[static_cast<std::size_t>(f - mesh_->nInternalFaces())]; }
+    const T& bface(Label f) const {
+        return boundary[static_cast<std::size_t>(f - mesh_->nInternalFaces())];
+    }
+
+    /// Sets a patch's condition and (for fixedValue/inletOutlet) its uniform value.
+    void setPatch(std::size_t p, BcKind kind, const T& value = zero<T>()) {
+        patches[p].kind = kind;
+        patches[p].value.assign(static_cast<std::size_t>(mesh_->patches[p].size), value);
+    }
+
+    /// Recomputes boundary-face values from the cells and the conditions. `phi` (face
+    /// fluxes over all faces, may be null) decides inflow/outflow for inletOutlet.
+    void correctBoundary(const std::vector<double>* phi = nullptr);
+};
+
+using ScalarField = VolField<double>;
+using VectorField = VolField<Vec3>;
+
+/// Face-normal unit vector of a boundary face.
+inline Vec3 faceNormal(const Mesh& m, Label f) {
+    return m.Sf[f] / m.magSf[f];
+}
+
+} // namespace freerun::core

@@ -1,0 +1,42 @@
+#pragma once
+// Linear solvers on the LDU matrix behind one interface: preconditioned CG (symmetric
+// systems such as pressure), preconditioned BiCGStab (momentum, transport) and symmetric
+// Gauss-Seidel. Preconditioners: DIC/DILU (incomplete Cholesky/LU with no fill on the LDU
+// pattern, Jacobs 1980 as used by OpenFOAM), Jacobi, none. AMG (hypre) comes later behind
+// the same interface.
+
+#include "LduMatrix.hpp"
+
+#include <string>
+
+namespace freerun::core {
+
+struct SolverSettings {
+    std::string solver = "bicgstab";    ///< cg | bicgstab | gauss_seidel
+    std::string preconditioner = "ilu"; ///< ic | ilu | jacobi | none (ic/ilu = DIC/DILU)
+    double tolerance = 1e-12;           ///< absolute, on the normalised residual
+    double relativeTolerance = 0.01;    ///< relative to the initial residual
+    int maxIterations = 1000;
+};
+
+struct SolverStats {
+    double initialResidual = 0; ///< normalised (OpenFOAM definition)
+    double finalResidual = 0;
+    int iterations = 0;
+    bool converged = false;
+};
+
+/// Solves A x = b with x as initial guess.
+SolverStats solve(const LduMatrix& A, std::vector<double>& x, const std::vector<double>& b,
+                  const SolverSettings& s);
+
+/// Normalisation factor of OpenFOAM's residual: sum(|Ax - A xbar| + |b - A xbar|).
+double residualNorm(const LduMatrix& A, const std::vector<double>& x, const std::vector<double>& b,
+                    const std::vector<double>& Ax);
+
+class SolverError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+} // namespace freerun::core

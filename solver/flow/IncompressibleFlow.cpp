@@ -1,0 +1,247 @@
+#include "IncompressibleFlow.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace freerun::flow {
+
+using namespace core;
+
+Algorithm algorithmFromString(const std::string& s) {
+    if (s == "simple") return Algorithm::simple;
+    if (s == "simplec") return Algorithm::simplec;
+    if (s == "pimple") return Algorithm::pimple;
+    throw std::invalid_argument("unknown algorithm '" + s + "'");
+}
+
+double Residuals::max() const {
+    return std::max({Ux, Uy, Uz, p});
+}
+
+IncompressibleFlow::IncompressibleFlow(const Mesh& mesh, FlowSettings settings)
+    : U("U", mesh), p("p", mesh), phi(static_cast<std::size_t>(mesh.nFaces()), 0.0), mesh_(mesh),
+      s_(std::move(settings)), grad_(mesh, s_.gradient, s_.limiter),
+      nuFace_(static_cast<std::size_t>(mesh.nFaces()), s_.nu), emptyDir_(emptyDirection(mesh)) {}
+
+bool IncompressibleFlow::pressureFixed() const {
+    for (const auto& pf : p.patches)
+        if (pf.kind == BcKind::fixedValue) return true;
+    return false;
+}
+
+void IncompressibleFlow::updateBackflowValues() {
+    // pressure outlets: inflowing faces take only the normal component of the cell value
+    for (std::size_t pi = 0; pi < mesh_.patches.size(); ++pi) {
+        auto& pf = U.patches[pi];
+        if (pf.kind != BcKind::inletOutlet) continue;
+        const auto& patch = mesh_.patches[pi];
+        for (Label i = 0; i < patch.size; ++i) {
+            const Label f = patch.start + i;
+            const Vec3 n = faceNormal(mesh_, f);
+            pf.value[static_cast<std::size_t>(i)] = U.cells[mesh_.owner[f]].dot(n) * n;
+        }
+    }
+}
+
+void IncompressibleFlow::initialise() {
+    updateBackflowValues();
+    U.correctBoundary(&phi);
+    p.correctBoundary();
+    phi = fvc::flux(U);
+    Uold_ = UoldOld_ = U.cells;
+    phiOld_ = phiOldOld_ = phi;
+}
+
+std::vector<double> IncompressibleFlow::staticPressureCells() const {
+    std::vector<double> ps(p.cells.size());
+    for (std::size_t c = 0; c < ps.size(); ++c)
+        ps[c] = s_.density * (p.cells[c] + s_.gravity.dot(mesh_.C[c] - s_.referencePoint));
+    return ps;
+}
+
+double IncompressibleFlow::staticPressureFace(Label f) const {
+    return s_.density * (p.bface(f) + s_.gravity.dot(mesh_.Cf[f] - s_.referencePoint));
+}
+
+Residuals IncompressibleFlow::iterate() {
+    return outerIteration(false, false, s_.alphaU, s_.alphaP);
+}
+
+Residuals IncompressibleFlow::step() {
+    if (!(s_.dt > 0)) throw std::invalid_argument("PIMPLE needs a positive time step");
+    UoldOld_ = Uold_;
+    phiOldOld_ = phiOld_;
+    Uold_ = U.cells;
+    phiOld_ = phi;
+    const bool first = steps_ == 0;
+    Residuals first_res;
+    for (int outer = 0; outer < s_.outerCorrectors; ++outer) {
+        const bool last = outer == s_.outerCorrectors - 1;
+        // the final outer corrector is not relaxed (as OpenFOAM's PIMPLE)
+        const double aU = (s_.outerCorrectors > 1 && !last) ? s_.alphaU : 1.0;
+        const double aP = (s_.outerCorrectors > 1 && !last) ? s_.alphaP : 1.0;
+        Residuals r = outerIteration(true, first, aU, aP);
+        if (outer == 0) first_res = r;
+    }
+    time_ += s_.dt;
+    ++steps_;
+    return first_res;
+}
+
+Residuals IncompressibleFlow::outerIteration(bool transient, bool firstStep, double alphaU,
+                                             double alphaP) {
+    const Mesh& m = mesh_;
+    const Label nc = m.nCells, nf = m.nFaces(), ni = m.nInternalFaces();
+    Residuals res;
+    const std::vector<Vec3> Uprev = U.cells;
+    const std::vector<double> phiPrev = phi;
+
+    // ---- momentum predictor
+    const auto gradU = grad_(U);
+    FvMatrix<Vec3> UEqn =
+        fvm::div(phi, U, s_.convection, gradU) - fvm::laplacian(nuFace_, U, gradU);
+    // the transposed part of the viscous stress, div(nu (grad U)^T), vanishes for
+    // constant nu and solenoidal U; it is omitted here.
+    const bool bdf2 = s_.timeScheme == TimeScheme::bdf2 && !firstStep;
+    if (transient) UEqn += fvm::ddt(U, Uold_, UoldOld_, s_.dt, s_.timeScheme, firstStep);
+    // driving pressure gradient (a uniform body force, kinematic)
+    const Vec3 body = s_.pressureGradient / s_.density;
+    if (body.squaredNorm() > 0)
+        UEqn.addVolumeSource(std::vector<Vec3>(static_cast<std::size_t>(nc), body));
+    if (alphaU < 1.0) UEqn.relax(alphaU, U.cells);
+
+    auto gradP = grad_(p);
+    {
+        FvMatrix<Vec3> full = UEqn;
+        for (Label c = 0; c < nc; ++c) full.source[c] -= m.V[c] * gradP[c];
+        // solve each component; in 2D the empty direction is not solved
+        std::vector<double> x(static_cast<std::size_t>(nc)), b(static_cast<std::size_t>(nc));
+        double* resPtr[3] = {&res.Ux, &res.Uy, &res.Uz};
+        for (int k = 0; k < 3; ++k) {
+            if (emptyDir_[k] > 0.5) continue;
+            LduMatrix A = full.A;
+            for (Label c = 0; c < nc; ++c) {
+                A.diag[c] += full.bDiag[c][k];
+                x[c] = U.cells[c][k];
+                b[c] = full.source[c][k];
+            }
+            const SolverStats st = solve(A, x, b, s_.linearU);
+            *resPtr[k] = st.initialResidual;
+            res.iterationsU = std::max(res.iterationsU, st.iterations);
+            for (Label c = 0; c < nc; ++c) U.cells[c][k] = x[c];
+        }
+        updateBackflowValues();
+        U.correctBoundary(&phi);
+    }
+
+    // ---- pressure correctors
+    const bool simplec = s_.algorithm == Algorithm::simplec;
+    const int nCorr = transient ? s_.innerCorrectors : 1;
+    const bool fixedLevel = pressureFixed();
+    for (int corr = 0; corr < nCorr; ++corr) {
+        const std::vector<double> A = UEqn.centralCoeffs();
+        std::vector<double> rAU(static_cast<std::size_t>(nc)), rAtU;
+        for (Label c = 0; c < nc; ++c) rAU[c] = m.V[c] / A[c];
+        VectorField HbyA("HbyA", m);
+        HbyA.patches = U.patches;
+        for (auto& pf : HbyA.patches)
+            if (pf.kind == BcKind::inletOutlet) pf.kind = BcKind::zeroGradient;
+        const std::vector<Vec3> H = UEqn.H(U.cells);
+        for (Label c = 0; c < nc; ++c) HbyA.cells[c] = H[c] / A[c];
+        if (simplec) {
+            const auto H1 = UEqn.A.sumOffDiag();
+            rAtU.resize(static_cast<std::size_t>(nc));
+            for (Label c = 0; c < nc; ++c) {
+                rAtU[c] = m.V[c] / (A[c] + H1[c]);
+                HbyA.cells[c] -= (rAU[c] - rAtU[c]) * gradP[c];
+            }
+        }
+        if (emptyDir_.squaredNorm() > 0)
+            for (auto& h : HbyA.cells) h -= emptyDir_ * emptyDir_.dot(h);
+        HbyA.correctBoundary();
+        const std::vector<double>& rA = simplec ? rAtU : rAU;
+
+        std::vector<double> phiHbyA = fvc::flux(HbyA);
+        // Rhie-Chow consistency: relaxation (Majumdar 1988) and time-step (ddt) corrections,
+        // so the converged flux depends on neither the relaxation factor nor the time step.
+        auto faceValues = [&](const std::vector<double>& cellValues) {
+            std::vector<double> b(static_cast<std::size_t>(nf - ni));
+            for (Label f = ni; f < nf; ++f)
+                b[static_cast<std::size_t>(f - ni)] = cellValues[m.owner[f]];
+            return fvc::interpolate(m, cellValues, b);
+        };
+        const std::vector<double> rAf = faceValues(rA);
+        auto interpolatedFlux = [&](const std::vector<Vec3>& u, Label f) {
+            const double w = m.weight[f];
+            return (w * u[m.owner[f]] + (1 - w) * u[m.neighbour[f]]).dot(m.Sf[f]);
+        };
+        if (alphaU < 1.0) {
+            for (Label f = 0; f < ni; ++f)
+                phiHbyA[f] += (1 - alphaU) * (phiPrev[f] - interpolatedFlux(Uprev, f));
+        }
+        if (transient) {
+            const double c1 = bdf2 ? 2.0 : 1.0, c2 = bdf2 ? -0.5 : 0.0;
+            const std::vector<double> rAUf = simplec ? faceValues(rAU) : rAf;
+            for (Label f = 0; f < ni; ++f) {
+                double corr = c1 * (phiOld_[f] - interpolatedFlux(Uold_, f));
+                if (bdf2) corr += c2 * (phiOldOld_[f] - interpolatedFlux(UoldOld_, f));
+                phiHbyA[f] += rAUf[f] / s_.dt * corr;
+            }
+        }
+        const std::vector<double> divPhiHbyA = fvc::div(m, phiHbyA);
+
+        const std::vector<double> pPrev = p.cells;
+        for (int nonOrth = 0; nonOrth <= s_.nonOrthCorrectors; ++nonOrth) {
+            const std::vector<Vec3> noGrad;
+            const std::vector<Vec3>& gp = (s_.nonOrthCorrectors > 0) ? gradP : noGrad;
+            FvMatrix<double> pEqn = fvm::laplacian(rAf, p, gp);
+            // laplacian(rA, p) = div(phiHbyA); negated so the matrix is positive definite
+            LduMatrix Ap = pEqn.A;
+            std::vector<double> b(static_cast<std::size_t>(nc));
+            for (Label c = 0; c < nc; ++c) {
+                Ap.diag[c] = -(Ap.diag[c] + pEqn.bDiag[c]);
+                b[c] = -(pEqn.source[c] + divPhiHbyA[c]);
+            }
+            for (auto& v : Ap.upper) v = -v;
+            for (auto& v : Ap.lower) v = -v;
+            if (!fixedLevel) {
+                // pin the level at cell 0 to its current value (OpenFOAM's setReference)
+                b[0] += Ap.diag[0] * p.cells[0];
+                Ap.diag[0] += Ap.diag[0];
+            }
+            const SolverStats st = solve(Ap, p.cells, b, s_.linearP);
+            if (corr == 0 && nonOrth == 0) res.p = st.initialResidual;
+            res.iterationsP += st.iterations;
+            p.correctBoundary();
+            if (nonOrth == s_.nonOrthCorrectors) {
+                const auto flux = laplacianFlux(rAf, p, gp);
+                for (Label f = 0; f < nf; ++f) phi[f] = phiHbyA[f] - flux[f];
+            }
+            if (nonOrth < s_.nonOrthCorrectors) gradP = grad_(p);
+        }
+        // continuity error after the pressure solve
+        {
+            const auto d = fvc::div(m, phi);
+            double sumDiv = 0, sumPhi = 0;
+            for (double v : d) sumDiv += std::abs(v);
+            for (double v : phi) sumPhi += std::abs(v);
+            res.continuity = sumPhi > 0 ? sumDiv / sumPhi : 0.0;
+        }
+        // explicit pressure relaxation (steady; the flux above used the unrelaxed p), then
+        // the velocity correction
+        if (alphaP < 1.0) {
+            for (Label c = 0; c < nc; ++c) p.cells[c] = pPrev[c] + alphaP * (p.cells[c] - pPrev[c]);
+            p.correctBoundary();
+        }
+        gradP = grad_(p);
+        for (Label c = 0; c < nc; ++c) U.cells[c] = HbyA.cells[c] - rA[c] * gradP[c];
+        if (emptyDir_.squaredNorm() > 0)
+            for (auto& u : U.cells) u -= emptyDir_ * emptyDir_.dot(u);
+        updateBackflowValues();
+        U.correctBoundary(&phi);
+    }
+    return res;
+}
+
+} // namespace freerun::flow

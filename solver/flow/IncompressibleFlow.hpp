@@ -1,0 +1,97 @@
+#pragma once
+// Incompressible Navier-Stokes on a collocated mesh: SIMPLE/SIMPLEC (steady) and PIMPLE
+// (transient, BDF1/BDF2) with Rhie-Chow face fluxes that are independent of the
+// under-relaxation factor (Majumdar 1988) and of the time step (the "ddt correction").
+//
+// Pressure is kinematic and solved as p_rgh = p/rho - g.(x - x_ref), so hydrostatics are
+// exact and a constant-density fluid needs no gravity term in momentum.
+
+#include "solver/core/Field.hpp"
+#include "solver/core/Gradient.hpp"
+#include "solver/core/LinearSolver.hpp"
+#include "solver/core/Operators.hpp"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace freerun::flow {
+
+using core::Label;
+using core::Mesh;
+using core::ScalarField;
+using core::Vec3;
+using core::VectorField;
+
+enum class Algorithm { simple, simplec, pimple };
+Algorithm algorithmFromString(const std::string& s);
+
+struct FlowSettings {
+    double density = 1.0;        ///< kg/m^3 (forces and reported pressure)
+    double nu = 1e-6;            ///< kinematic viscosity, m^2/s
+    Vec3 gravity = Vec3::Zero(); ///< m/s^2
+    Vec3 referencePoint = Vec3::Zero();
+    Vec3 pressureGradient = Vec3::Zero(); ///< driving -grad p, Pa/m (a body force)
+    Algorithm algorithm = Algorithm::simple;
+    double alphaU = 0.7, alphaP = 0.3;
+    int outerCorrectors = 1, innerCorrectors = 2, nonOrthCorrectors = 1;
+    core::SolverSettings linearU{"bicgstab", "ilu", 1e-12, 0.01, 500};
+    core::SolverSettings linearP{"cg", "ic", 1e-12, 0.01, 1000};
+    core::ConvectionScheme convection = core::ConvectionScheme::linearUpwind;
+    core::GradientMethod gradient = core::GradientMethod::leastSquares;
+    core::GradientLimiter limiter = core::GradientLimiter::none;
+    core::TimeScheme timeScheme = core::TimeScheme::bdf2;
+    double dt = 0.0;
+};
+
+/// Residuals of one outer iteration (initial normalised residuals, OpenFOAM's definition).
+struct Residuals {
+    double Ux = 0, Uy = 0, Uz = 0, p = 0;
+    double continuity = 0; ///< sum |div phi| / sum |phi| (scaled)
+    int iterationsU = 0, iterationsP = 0;
+    double max() const;
+};
+
+class IncompressibleFlow {
+public:
+    IncompressibleFlow(const Mesh& mesh, FlowSettings settings);
+
+    const Mesh& mesh() const { return mesh_; }
+    const FlowSettings& settings() const { return s_; }
+
+    VectorField U;           ///< m/s
+    ScalarField p;           ///< kinematic p_rgh, m^2/s^2
+    std::vector<double> phi; ///< volumetric face flux, m^3/s (all faces)
+
+    /// Call after boundary conditions and initial fields are set.
+    void initialise();
+    /// One SIMPLE/SIMPLEC iteration (steady).
+    Residuals iterate();
+    /// One PIMPLE time step of size settings().dt; returns the first outer iteration's
+    /// residuals.
+    Residuals step();
+    double time() const { return time_; }
+    int stepCount() const { return steps_; }
+
+    /// Static pressure in Pa at cells and boundary faces (p_rgh plus hydrostatics).
+    std::vector<double> staticPressureCells() const;
+    double staticPressureFace(Label f) const;
+    /// Whether some boundary fixes the pressure level (else a reference cell is used).
+    bool pressureFixed() const;
+
+private:
+    const Mesh& mesh_;
+    FlowSettings s_;
+    core::GradientScheme grad_;
+    std::vector<double> nuFace_;
+    std::vector<Vec3> Uold_, UoldOld_;
+    std::vector<double> phiOld_, phiOldOld_;
+    double time_ = 0;
+    int steps_ = 0;
+    Vec3 emptyDir_;
+
+    Residuals outerIteration(bool transient, bool firstStep, double alphaU, double alphaP);
+    void updateBackflowValues();
+};
+
+} // namespace freerun::flow
