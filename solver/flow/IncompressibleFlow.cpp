@@ -107,8 +107,12 @@ Residuals IncompressibleFlow::outerIteration(bool transient, bool firstStep, dou
     if (transient) UEqn += fvm::ddt(U, Uold_, UoldOld_, s_.dt, s_.timeScheme, firstStep);
     // driving pressure gradient (a uniform body force, kinematic)
     const Vec3 body = s_.pressureGradient / s_.density;
-    if (body.squaredNorm() > 0)
-        UEqn.addVolumeSource(std::vector<Vec3>(static_cast<std::size_t>(nc), body));
+    if (body.squaredNorm() > 0 || !momentumSource.empty()) {
+        std::vector<Vec3> src(static_cast<std::size_t>(nc), body);
+        if (!momentumSource.empty())
+            for (Label c = 0; c < nc; ++c) src[c] += momentumSource[c];
+        UEqn.addVolumeSource(src);
+    }
     if (alphaU < 1.0) UEqn.relax(alphaU, U.cells);
 
     auto gradP = grad_(p);

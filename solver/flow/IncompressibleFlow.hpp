@@ -62,6 +62,9 @@ public:
     VectorField U;           ///< m/s
     ScalarField p;           ///< kinematic p_rgh, m^2/s^2
     std::vector<double> phi; ///< volumetric face flux, m^3/s (all faces)
+    /// Optional per-cell momentum source (kinematic, m/s^2), e.g. manufactured solutions
+    /// or propulsor body forces; empty = none.
+    std::vector<Vec3> momentumSource;
 
     /// Call after boundary conditions and initial fields are set.
     void initialise();
