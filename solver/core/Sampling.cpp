@@ -1,0 +1,70 @@
+#include "Sampling.hpp"
+
+#include <nanoflann.hpp>
+
+namespace freerun::core {
+
+namespace {
+struct Cloud {
+    std::vector<Vec3> pts;
+    std::vector<Label> id; // cell id, or -(face + 1)
+    std::size_t kdtree_get_point_count() const { return pts.size(); }
+    double kdtree_get_pt(std::size_t i, std::size_t d) const { return pts[i][static_cast<int>(d)]; }
+    template <class B> bool kdtree_get_bbox(B&) const { return false; }
+};
+using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Cloud>,
+                                                   Cloud, 3, std::size_t>;
+} // namespace
+
+struct PointLocator::Tree {
+    Cloud cloud;
+    std::unique_ptr<KdTree> index;
+};
+
+PointLocator::PointLocator(const Mesh& m) : mesh_(&m), tree_(std::make_unique<Tree>()) {
+    auto& c = tree_->cloud;
+    for (Label i = 0; i < m.nCells; ++i) {
+        c.pts.push_back(m.C[i]);
+        c.id.push_back(i);
+    }
+    for (const auto& p : m.patches) {
+        if (p.type == mesh::PatchType::empty) continue;
+        for (Label f = p.start; f < p.start + p.size; ++f) {
+            c.pts.push_back(m.Cf[f]);
+            c.id.push_back(-(f + 1));
+        }
+    }
+    tree_->index = std::make_unique<KdTree>(3, c, nanoflann::KDTreeSingleIndexAdaptorParams(10));
+    tree_->index->buildIndex();
+}
+
+PointLocator::~PointLocator() = default;
+
+Label PointLocator::nearest(const Vec3& x) const {
+    std::size_t idx = 0;
+    double d2 = 0;
+    tree_->index->knnSearch(x.data(), 1, &idx, &d2);
+    return tree_->cloud.id[idx];
+}
+
+template <class T>
+T sampleAt(const PointLocator& loc, const VolField<T>& f,
+           const std::vector<typename GradType<T>::type>& grad, const Vec3& x) {
+    const Label k = loc.nearest(x);
+    if (k < 0) return f.bface(-k - 1);
+    const Mesh& m = loc.mesh();
+    return f.cells[k] + dotGrad(Vec3(x - m.C[k]), grad[k]);
+}
+
+template double sampleAt(const PointLocator&, const VolField<double>&, const std::vector<Vec3>&,
+                         const Vec3&);
+template Vec3 sampleAt(const PointLocator&, const VolField<Vec3>&,
+                       const std::vector<Eigen::Matrix3d>&, const Vec3&);
+
+std::vector<Vec3> linePoints(const Vec3& a, const Vec3& b, int n) {
+    std::vector<Vec3> pts;
+    for (int i = 0; i < n; ++i) pts.push_back(a + (b - a) * (n > 1 ? double(i) / (n - 1) : 0.0));
+    return pts;
+}
+
+} // namespace freerun::core

@@ -1,0 +1,38 @@
+#pragma once
+// Point sampling of cell fields (line probes): the value at x is reconstructed from the
+// nearest cell centre with its gradient, phi_c + grad(phi)_c . (x - C_c), or taken from
+// the nearest boundary face when that is closer (so points on walls read the wall value).
+// Nearest-point search by a k-d tree (nanoflann), built once per mesh.
+
+#include "Field.hpp"
+#include "Gradient.hpp"
+
+#include <memory>
+#include <vector>
+
+namespace freerun::core {
+
+class PointLocator {
+public:
+    explicit PointLocator(const Mesh& m);
+    ~PointLocator();
+    PointLocator(const PointLocator&) = delete;
+    PointLocator& operator=(const PointLocator&) = delete;
+    /// Nearest candidate: a cell id (>= 0) or a boundary face as -(face + 1).
+    Label nearest(const Vec3& x) const;
+    const Mesh& mesh() const { return *mesh_; }
+
+private:
+    struct Tree;
+    const Mesh* mesh_;
+    std::unique_ptr<Tree> tree_;
+};
+
+template <class T>
+T sampleAt(const PointLocator& locator, const VolField<T>& field,
+           const std::vector<typename GradType<T>::type>& grad, const Vec3& x);
+
+/// `n` points evenly from a to b (inclusive).
+std::vector<Vec3> linePoints(const Vec3& a, const Vec3& b, int n);
+
+} // namespace freerun::core

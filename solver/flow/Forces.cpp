@@ -1,0 +1,44 @@
+#include "Forces.hpp"
+
+namespace freerun::flow {
+
+std::vector<Vec3> wallShearStress(const IncompressibleFlow& flow, std::size_t patch) {
+    const Mesh& m = flow.mesh();
+    const auto& pa = m.patches[patch];
+    const double mu = flow.settings().density * flow.settings().nu;
+    std::vector<Vec3> tau(static_cast<std::size_t>(pa.size), Vec3::Zero());
+    for (Label i = 0; i < pa.size; ++i) {
+        const Label f = pa.start + i;
+        const Vec3 n = core::faceNormal(m, f);
+        const double dn = std::abs(n.dot(m.delta[f]));
+        Vec3 du = flow.U.cells[m.owner[f]] - flow.U.bface(f);
+        du -= du.dot(n) * n;
+        tau[static_cast<std::size_t>(i)] = mu * du / dn;
+    }
+    return tau;
+}
+
+ForceResult computeForces(const IncompressibleFlow& flow, const ForceGroup& g) {
+    const Mesh& m = flow.mesh();
+    ForceResult r;
+    for (std::size_t p : g.patches) {
+        const auto& pa = m.patches[p];
+        const auto tau = wallShearStress(flow, p);
+        for (Label i = 0; i < pa.size; ++i) {
+            const Label f = pa.start + i;
+            const Vec3 fp = flow.staticPressureFace(f) * m.Sf[f];
+            const Vec3 fv = tau[static_cast<std::size_t>(i)] * m.magSf[f];
+            const Vec3 arm = m.Cf[f] - g.referencePoint;
+            r.pressure += fp;
+            r.viscous += fv;
+            r.momentPressure += arm.cross(fp);
+            r.momentViscous += arm.cross(fv);
+        }
+    }
+    const double q = 0.5 * flow.settings().density * g.speed * g.speed;
+    r.coefficient = r.force() / (q * g.area);
+    r.momentCoefficient = r.moment() / (q * g.area * g.length);
+    return r;
+}
+
+} // namespace freerun::flow

@@ -1,0 +1,35 @@
+#pragma once
+// Forces and moments the fluid exerts on groups of boundary patches: pressure and viscous
+// parts, moments about a reference point, and coefficients C = F / (q A), C_M = M / (q A L)
+// with q = rho V^2 / 2.
+
+#include "IncompressibleFlow.hpp"
+
+#include <string>
+#include <vector>
+
+namespace freerun::flow {
+
+struct ForceGroup {
+    std::string name;
+    std::vector<std::size_t> patches;
+    Vec3 referencePoint = Vec3::Zero(); ///< m
+    double area = 1, length = 1, speed = 1; ///< m^2, m, m/s
+};
+
+struct ForceResult {
+    Vec3 pressure = Vec3::Zero(), viscous = Vec3::Zero();             ///< N
+    Vec3 momentPressure = Vec3::Zero(), momentViscous = Vec3::Zero(); ///< N m
+    Vec3 force() const { return pressure + viscous; }
+    Vec3 moment() const { return momentPressure + momentViscous; }
+    Vec3 coefficient = Vec3::Zero();       ///< F / (q A)
+    Vec3 momentCoefficient = Vec3::Zero(); ///< M / (q A L)
+};
+
+/// Wall shear stress (Pa) the fluid exerts on each face of a patch: rho nu (U_P - U_w)
+/// tangential over the wall-normal distance of the cell centre (laminar, y+ < 1).
+std::vector<Vec3> wallShearStress(const IncompressibleFlow& flow, std::size_t patch);
+
+ForceResult computeForces(const IncompressibleFlow& flow, const ForceGroup& group);
+
+} // namespace freerun::flow
