@@ -1,0 +1,235 @@
+#include "solver/io/Csv.hpp"
+#include "solver/io/Json.hpp"
+
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+using namespace freerun::io;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path scratchDir(const std::string& name) {
+    const fs::path d = fs::path(FREERUN_BINARY_DIR) / "test_scratch" / name;
+    fs::remove_all(d);
+    fs::create_directories(d);
+    return d;
+}
+
+std::string slurp(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+bool sameBits(double a, double b) {
+    return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
+
+std::string parseError(std::string_view text) {
+    try {
+        Json::parse(text);
+    } catch (const JsonError& e) {
+        return e.what();
+    }
+    return "no error";
+}
+
+} // namespace
+
+TEST(Json, NestedObjectRoundTripsWithExactDoublesAndOrder) {
+    const double tricky[] = {0.1,     1e-300,
+                             -2.5e17, 1.0 / 3.0,
+                             5e-324,  1.7976931348623157e308,
+                             -0.0,    123456789012345678.0};
+    Json j;
+    j["zeta"] = "first key";
+    j["alpha"]["nested"] = 0.1;
+    j["alpha"]["deeper"]["x"] = 1e-300;
+    j["mid"] = -2.5e17;
+    j["flags"].push_back(true);
+    j["flags"].push_back(false);
+    j["flags"].push_back(nullptr);
+    j["count"] = 42;
+    j["values"] = Json::numbers(tricky);
+    j["empty_obj"] = Json::object();
+    j["empty_arr"] = Json::array();
+
+    for (int indent : {-1, 0, 2, 4}) {
+        const Json back = Json::parse(j.dump(indent));
+        EXPECT_EQ(back, j) << "indent " << indent;
+        // insertion order, not alphabetical
+        ASSERT_EQ(back.size(), 8u);
+        EXPECT_EQ(back.items()[0].first, "zeta");
+        EXPECT_EQ(back.items()[1].first, "alpha");
+        EXPECT_EQ(back.items()[2].first, "mid");
+        EXPECT_EQ(back.at("alpha").items()[1].first, "deeper");
+        EXPECT_TRUE(sameBits(back.at("alpha").at("nested").asNumber(), 0.1));
+        EXPECT_TRUE(sameBits(back.at("alpha").at("deeper").at("x").asNumber(), 1e-300));
+        EXPECT_TRUE(sameBits(back.at("mid").asNumber(), -2.5e17));
+        ASSERT_EQ(back.at("values").size(), std::size(tricky));
+        for (std::size_t k = 0; k < std::size(tricky); ++k)
+            EXPECT_TRUE(sameBits(back.at("values").at(k).asNumber(), tricky[k])) << k;
+        EXPECT_EQ(back.at("count").asNumber(), 42.0);
+        EXPECT_TRUE(back.at("flags").at(0).asBool());
+        EXPECT_TRUE(back.at("flags").at(2).isNull());
+        EXPECT_TRUE(back.contains("empty_obj"));
+        EXPECT_FALSE(back.contains("missing"));
+        EXPECT_EQ(back.at("empty_arr").size(), 0u);
+    }
+    // compact form is one line and exact
+    EXPECT_EQ(Json::parse(R"({"b":1,"a":[0.1,-2.5e+17]})").dump(-1),
+              R"({"b":1,"a":[0.1,-2.5e+17]})");
+    // pretty form
+    Json small;
+    small["a"] = 1;
+    small["b"].push_back(2);
+    EXPECT_EQ(small.dump(2), "{\n  \"a\": 1,\n  \"b\": [\n    2\n  ]\n}");
+}
+
+TEST(Json, NonFiniteNumbersAreWrittenAsNull) {
+    Json j;
+    j["nan"] = std::numeric_limits<double>::quiet_NaN();
+    j["inf"] = -std::numeric_limits<double>::infinity();
+    EXPECT_EQ(j.dump(-1), R"({"nan":null,"inf":null})");
+}
+
+TEST(Json, StringEscapesRoundTrip) {
+    const std::string s = "quote \" backslash \\ newline \n tab \t caf\xC3\xA9 bell \x07 /";
+    Json j;
+    j[s] = s; // keys are escaped too
+    const std::string text = j.dump(-1);
+    EXPECT_NE(text.find("\\\""), std::string::npos);
+    EXPECT_NE(text.find("\\\\"), std::string::npos);
+    EXPECT_NE(text.find("\\n"), std::string::npos);
+    EXPECT_NE(text.find("\\u0007"), std::string::npos);
+    EXPECT_EQ(text.find('\n'), std::string::npos);
+    const Json back = Json::parse(text);
+    EXPECT_EQ(back.at(s).asString(), s);
+    // \u escapes decode to UTF-8, including surrogate pairs
+    EXPECT_EQ(Json::parse(R"("caf\u00e9")").asString(), "caf\xC3\xA9");
+    EXPECT_EQ(Json::parse(R"("\u20AC")").asString(), "\xE2\x82\xAC");
+    EXPECT_EQ(Json::parse(R"("\ud83d\ude00")").asString(), "\xF0\x9F\x98\x80");
+    EXPECT_EQ(Json::parse(R"("a\/b\b\f\r")").asString(), "a/b\b\f\r");
+}
+
+TEST(Json, ParseErrorsReportLineAndColumn) {
+    EXPECT_EQ(parseError("{\n  \"a\": 1,\n  \"b\": tru\n}"),
+              "line 3, column 8: invalid literal (expected true)");
+    EXPECT_EQ(parseError("[1, 2,\n 3 4]"), "line 2, column 4: expected ',' or ']'");
+    EXPECT_EQ(parseError("{\"a\": 1, \"a\": 2}"), "line 1, column 10: duplicate key \"a\"");
+    EXPECT_EQ(parseError("\"abc"), "line 1, column 5: unterminated string");
+    EXPECT_EQ(parseError("01"), "line 1, column 2: unexpected text after the JSON value");
+    EXPECT_EQ(parseError("[1.]"), "line 1, column 4: expected digits after the decimal point");
+    EXPECT_EQ(parseError("\"\\x\""), "line 1, column 2: invalid escape '\\x'");
+    EXPECT_EQ(parseError("\"\\ud800\""), "line 1, column 2: unpaired UTF-16 surrogate");
+    EXPECT_EQ(parseError("1e999"), "line 1, column 1: number out of range of a double");
+    EXPECT_EQ(parseError(""), "line 1, column 1: unexpected end of input, expected a value");
+    EXPECT_EQ(parseError("{\"a\" 1}"), "line 1, column 6: expected ':' after an object key");
+    EXPECT_EQ(parseError(std::string(600, '[')),
+              "line 1, column 514: nesting deeper than 512 levels");
+    EXPECT_EQ(parseError(" [true] "), "no error");
+}
+
+TEST(Json, AccessorsThrowOnWrongTypeOrMissingEntries) {
+    const Json j = Json::parse(R"({"a": [1, "two"], "b": "s"})");
+    EXPECT_THROW(j.at("a").asNumber(), JsonError);
+    EXPECT_THROW(j.at("b").asNumber(), JsonError);
+    EXPECT_THROW(j.at("zzz"), JsonError);
+    EXPECT_THROW(j.at("a").at(2), JsonError);
+    EXPECT_THROW(j.at("b").size(), JsonError);
+    EXPECT_EQ(j.at("a").at(1).asString(), "two");
+    Json n = 3.0;
+    EXPECT_THROW(n["key"], JsonError);
+    EXPECT_THROW(n.push_back(1), JsonError);
+}
+
+TEST(Json, WriteAtomicallyLeavesOnlyTheFinalFile) {
+    const fs::path d = scratchDir("json_atomic");
+    Json j;
+    j["case"] = "box";
+    j["cells"] = 1000;
+    writeJsonAtomically(d / "summary.json", j);
+    EXPECT_EQ(Json::parse(slurp(d / "summary.json")), j);
+    int files = 0;
+    for (const auto& e : fs::directory_iterator(d)) {
+        ++files;
+        EXPECT_EQ(e.path().filename(), "summary.json");
+    }
+    EXPECT_EQ(files, 1);
+}
+
+TEST(Csv, HeaderAndRowsRoundTripExactly) {
+    const fs::path d = scratchDir("csv");
+    const fs::path file = d / "forces.csv";
+    const std::vector<std::string> cols{"time", "Fx", "Fy, with comma", "say \"hi\""};
+    const std::vector<std::vector<double>> rows{{0.0, 0.1, 1e-300, -2.5e17},
+                                                {1.0 / 3.0, -0.0, 5e-324, 1.7976931348623157e308},
+                                                {2.0, std::numeric_limits<double>::infinity(),
+                                                 -std::numeric_limits<double>::infinity(),
+                                                 std::numeric_limits<double>::quiet_NaN()}};
+    {
+        CsvWriter w(file, cols);
+        // header is on disk before any row
+        EXPECT_EQ(slurp(file), "time,Fx,\"Fy, with comma\",\"say \"\"hi\"\"\"\n");
+        for (std::size_t r = 0; r < rows.size(); ++r) {
+            w.row(rows[r]);
+            // flushed after each row: a reader sees it while the writer is still open
+            EXPECT_EQ(readCsv(file).rows.size(), r + 1);
+        }
+        EXPECT_THROW(w.row({1.0, 2.0}), CsvError);
+    }
+    const CsvTable t = readCsv(file);
+    EXPECT_EQ(t.columns, cols);
+    ASSERT_EQ(t.rows.size(), rows.size());
+    for (std::size_t r = 0; r < rows.size(); ++r)
+        for (std::size_t c = 0; c < cols.size(); ++c) {
+            if (std::isnan(rows[r][c]))
+                EXPECT_TRUE(std::isnan(t.rows[r][c]));
+            else
+                EXPECT_TRUE(sameBits(t.rows[r][c], rows[r][c])) << r << "," << c;
+        }
+    EXPECT_EQ(t.column("Fx"), 1u);
+    EXPECT_THROW(t.column("Mz"), CsvError);
+}
+
+TEST(Csv, AppendContinuesMatchingHeaderAndDropsPartialLine) {
+    const fs::path d = scratchDir("csv_append");
+    const fs::path file = d / "motion.csv";
+    {
+        CsvWriter w(file, {"t", "x"});
+        w.row({0.0, 1.5});
+        w.row({0.5, 2.5});
+    }
+    { std::ofstream(file, std::ios::app) << "1.0,3."; } // a run killed mid-row
+    {
+        CsvWriter w(file, {"t", "x"}, CsvWriter::Mode::append);
+        w.row({1.0, 3.5});
+    }
+    const CsvTable t = readCsv(file);
+    ASSERT_EQ(t.rows.size(), 3u);
+    EXPECT_EQ(t.rows[2], (std::vector<double>{1.0, 3.5}));
+    EXPECT_THROW(CsvWriter(file, {"t", "y"}, CsvWriter::Mode::append), CsvError);
+    EXPECT_THROW(CsvWriter(d / "dup.csv", {"a", "a"}), CsvError);
+    EXPECT_THROW(CsvWriter(d / "no_such_dir" / "x.csv", {"a"}), CsvError);
+}
+
+TEST(Csv, ReaderRejectsMalformedRows) {
+    const fs::path d = scratchDir("csv_bad");
+    { std::ofstream(d / "bad.csv") << "a,b\n1,2\n3,x\n"; }
+    try {
+        readCsv(d / "bad.csv");
+        FAIL() << "no error";
+    } catch (const CsvError& e) {
+        EXPECT_NE(std::string(e.what()).find("bad.csv:3"), std::string::npos) << e.what();
+    }
+    { std::ofstream(d / "short.csv") << "a,b\n1\n"; }
+    EXPECT_THROW(readCsv(d / "short.csv"), CsvError);
+}
