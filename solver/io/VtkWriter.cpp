@@ -7,6 +7,7 @@
 #include <vtkCellType.h>
 #include <vtkCommand.h>
 #include <vtkDoubleArray.h>
+#include <vtkExecutive.h>
 #include <vtkFieldData.h>
 #include <vtkHexahedron.h>
 #include <vtkIdTypeArray.h>
@@ -264,8 +265,16 @@ void configure(vtkXMLWriter* w, const VtkOptions& o) {
 void runWriter(vtkXMLWriter* w, const std::filesystem::path& file, const VtkOptions& o) {
     configure(w, o);
     auto catcher = Ptr<ErrorCatcher>::New();
-    w->AddObserver(vtkCommand::ErrorEvent, catcher);
-    w->AddObserver(vtkCommand::WarningEvent, catcher);
+    // the pipeline executive reports a failed write separately from the writer
+    for (vtkObject* o : {static_cast<vtkObject*>(w), static_cast<vtkObject*>(w->GetExecutive())}) {
+        o->AddObserver(vtkCommand::ErrorEvent, catcher);
+        o->AddObserver(vtkCommand::WarningEvent, catcher);
+    }
+    const auto parent = file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
+    std::error_code ec;
+    if (!std::filesystem::is_directory(parent, ec))
+        throw std::runtime_error("VTK output: cannot write " + file.string() + ": directory " +
+                                 parent.string() + " does not exist");
     writeAtomically(file, [&](const std::filesystem::path& tmp) {
         w->SetFileName(tmp.c_str());
         const int ok = w->Write();
