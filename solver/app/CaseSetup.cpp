@@ -1,0 +1,266 @@
+#include "CaseSetup.hpp"
+
+#include "mesh/Quality.hpp"
+#include "mesh/generators/BoxMesh.hpp"
+#include "mesh/generators/CylinderOGrid.hpp"
+#include "mesh/readers/FoamPolyMesh.hpp"
+#include "mesh/readers/GmshMsh.hpp"
+#include "solver/flow/BoundaryConditions.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace freerun::app {
+
+using io::DeckNode;
+using mesh::Vec3;
+
+namespace {
+
+std::array<int, 3> cells3(const DeckNode& n) {
+    const auto v = n.integers();
+    return {v[0], v[1], v[2]};
+}
+
+std::unique_ptr<mesh::Mesh> makeMesh(const io::Deck& deck) {
+    const DeckNode m = deck.root()["mesh"];
+    const std::string type = m["type"].string();
+    if (type == "box") {
+        mesh::BoxSpec s;
+        s.min = m["min"].vec3();
+        s.max = m["max"].vec3();
+        s.cells = cells3(m["cells"]);
+        const auto g = m["grading"].numbers();
+        s.grading = {g[0], g[1], g[2]};
+        s.twoD = m["two_d"].flag();
+        s.perturbation = m["perturbation"].number();
+        s.seed = static_cast<unsigned>(m["seed"].integer());
+        static const char* sides[6] = {"xmin", "xmax", "ymin", "ymax", "zmin", "zmax"};
+        if (m.has("patches")) {
+            const DeckNode p = m["patches"];
+            for (int i = 0; i < 6; ++i) {
+                if (!p.has(sides[i])) continue;
+                const DeckNode side = p[sides[i]];
+                s.patchNames[i] = side["name"].string();
+                s.patchTypes[i] = mesh::patchTypeFromString(side["type"].string());
+            }
+        }
+        if (s.twoD && s.cells[2] != 1)
+            throw m["cells"].error(std::to_string(s.cells[2]) + " cells in z",
+                                   "1 cell in z for a two_d box");
+        return std::make_unique<mesh::Mesh>(mesh::makeBox(s));
+    }
+    if (type == "cylinder") {
+        mesh::CylinderSpec s;
+        s.diameter = m["diameter"].number();
+        s.centre = m["centre"].vec3();
+        s.upstream = m["upstream"].number();
+        s.downstream = m["downstream"].number();
+        s.halfHeight = m["half_height"].number();
+        s.cellsAround = m["cells_around"].integer();
+        s.cellsRadial = m["cells_radial"].integer();
+        s.firstCellHeight = m["first_cell_height"].number();
+        s.thickness = m["thickness"].number();
+        return std::make_unique<mesh::Mesh>(mesh::makeCylinderOGrid(s));
+    }
+    if (type == "openfoam") {
+        const auto path = deck.resolve(m["path"].string());
+        return std::make_unique<mesh::Mesh>(mesh::readFoamPolyMesh(path, m["scale"].number()));
+    }
+    if (type == "gmsh") {
+        const auto path = deck.resolve(m["file"].string());
+        std::map<std::string, mesh::PatchType> types;
+        if (m.has("patch_types")) {
+            const DeckNode pt = m["patch_types"];
+            for (const auto& k : pt.keys()) types[k] = mesh::patchTypeFromString(pt[k].string());
+        }
+        return std::make_unique<mesh::Mesh>(mesh::readGmshMsh(path, m["scale"].number(), types));
+    }
+    throw m["type"].error(type, "box, cylinder, openfoam or gmsh");
+}
+
+std::string patchList(const mesh::Mesh& m) {
+    std::string s;
+    for (const auto& p : m.patches) s += (s.empty() ? "" : ", ") + p.name;
+    return s;
+}
+
+core::SolverSettings linearSettings(const DeckNode& n) {
+    core::SolverSettings s;
+    s.solver = n["solver"].string();
+    s.preconditioner = n["preconditioner"].string();
+    s.tolerance = n["tolerance"].number();
+    s.relativeTolerance = n["relative_tolerance"].number();
+    s.maxIterations = n["max_iterations"].integer();
+    return s;
+}
+
+} // namespace
+
+std::unique_ptr<mesh::Mesh> buildMesh(const io::Deck& deck) {
+    std::unique_ptr<mesh::Mesh> m;
+    try {
+        m = makeMesh(deck);
+        mesh::requireValidMesh(*m);
+    } catch (const mesh::MeshError& e) {
+        const DeckNode n = deck.root()["mesh"];
+        throw n["type"].error(std::string("a mesh that cannot be used: ") + e.what(),
+                              "a valid mesh");
+    }
+    return m;
+}
+
+CaseSetup setupCase(const io::Deck& deck) {
+    const DeckNode root = deck.root();
+    CaseSetup c;
+    c.name = root["case"].string();
+    c.outputDirectory = deck.resolve(root["output"]["directory"].string());
+    c.mesh = buildMesh(deck);
+    const mesh::Mesh& m = *c.mesh;
+
+    // ---- physics and numerics
+    auto& f = c.flow;
+    const DeckNode fluid = root["fluid"];
+    f.density = fluid["density"].number();
+    f.nu = fluid["kinematic_viscosity"].number();
+    f.gravity = fluid["gravity"].vec3();
+    f.referencePoint = fluid["reference_point"].vec3();
+    if (root.has("sources")) f.pressureGradient = root["sources"]["pressure_gradient"].vec3();
+    const DeckNode sol = root["solver"];
+    f.algorithm = flow::algorithmFromString(sol["algorithm"].string());
+    f.alphaU = sol["relaxation"]["U"].number();
+    f.alphaP = sol["relaxation"]["p"].number();
+    f.outerCorrectors = sol["outer_correctors"].integer();
+    f.innerCorrectors = sol["inner_correctors"].integer();
+    f.nonOrthCorrectors = sol["non_orthogonal_correctors"].integer();
+    f.linearU = linearSettings(sol["linear"]["U"]);
+    f.linearP = linearSettings(sol["linear"]["p"]);
+    const DeckNode sch = root["schemes"];
+    f.convection = core::convectionSchemeFromString(sch["convection"].string());
+    f.gradient = core::gradientMethodFromString(sch["gradient"].string());
+    f.limiter = core::gradientLimiterFromString(sch["gradient_limiter"].string());
+    f.timeScheme = core::timeSchemeFromString(sch["time"].string());
+    c.maxIterations = sol["max_iterations"].integer();
+    c.tolerance = sol["tolerance"].number();
+    c.transient = f.algorithm == flow::Algorithm::pimple;
+    if (c.transient) {
+        if (!root.has("time"))
+            throw sol["algorithm"].error("algorithm pimple without a `time` section",
+                                         "time.step and time.end (s) for a transient run");
+        const DeckNode t = root["time"];
+        f.dt = t["step"].number();
+        c.endTime = t["end"].number();
+        c.writeInterval = t.has("write_interval") ? t["write_interval"].number() : c.endTime;
+        if (f.dt > c.endTime)
+            throw t["step"].error(std::to_string(f.dt), "a time step no larger than time.end");
+    }
+    c.writeEvery = root["output"]["write_interval"].integer();
+
+    // ---- boundary conditions: every deck entry names a mesh patch, every patch has one
+    const DeckNode bnd = root["boundary"];
+    std::vector<bool> covered(m.patches.size(), false);
+    for (const auto& name : bnd.keys()) {
+        const DeckNode b = bnd[name];
+        const int pi = m.patchIndex(name);
+        if (pi < 0)
+            throw b.error("a boundary condition for patch '" + name + "'",
+                          "one of the mesh's patches: " + patchList(m));
+        const auto& type = flow::boundaryType(b["type"].string());
+        std::string expected;
+        if (!flow::boundaryFitsPatch(type, m.patches[static_cast<std::size_t>(pi)].type, expected))
+            throw b["type"].error(type.name + " on mesh patch '" + name + "' of type " +
+                                      mesh::toString(m.patches[static_cast<std::size_t>(pi)].type),
+                                  expected);
+        flow::BoundarySpec spec;
+        spec.type = type.name;
+        if (b.has("velocity")) spec.velocity = b["velocity"].vec3();
+        if (b.has("pressure")) spec.pressure = b["pressure"].number();
+        c.boundaries.emplace_back(static_cast<std::size_t>(pi), spec);
+        covered[static_cast<std::size_t>(pi)] = true;
+    }
+    for (std::size_t p = 0; p < m.patches.size(); ++p) {
+        if (covered[p]) continue;
+        const auto pt = m.patches[p].type;
+        if (pt == mesh::PatchType::empty || pt == mesh::PatchType::cyclic) {
+            // the only condition such a patch can have; no need to spell it out
+            c.boundaries.emplace_back(p, flow::BoundarySpec{mesh::toString(pt), Vec3::Zero(), {}});
+            continue;
+        }
+        throw bnd.error("no condition for mesh patch '" + m.patches[p].name + "'",
+                        "an entry boundary." + m.patches[p].name + " (mesh patches: " +
+                            patchList(m) + ")");
+    }
+
+    // ---- forces
+    const DeckNode forces = root["forces"];
+    for (std::size_t i = 0; i < forces.size(); ++i) {
+        const DeckNode g = forces.at(i);
+        flow::ForceGroup fg;
+        fg.name = g["name"].string();
+        for (const auto& pn : g["patches"].strings()) {
+            const int pi = m.patchIndex(pn);
+            if (pi < 0)
+                throw g["patches"].error("patch '" + pn + "'",
+                                         "one of the mesh's patches: " + patchList(m));
+            fg.patches.push_back(static_cast<std::size_t>(pi));
+        }
+        const DeckNode r = g["reference"];
+        fg.referencePoint = r["point"].vec3();
+        fg.area = r["area"].number();
+        fg.length = r["length"].number();
+        fg.speed = r["speed"].number();
+        c.forces.push_back(fg);
+    }
+
+    // ---- outputs
+    const DeckNode out = root["output"];
+    const auto surfaces = out["surfaces"].strings();
+    for (const auto& pn : surfaces) {
+        const int pi = m.patchIndex(pn);
+        if (pi < 0)
+            throw out["surfaces"].error("patch '" + pn + "'",
+                                        "one of the mesh's patches: " + patchList(m));
+        c.surfacePatches.push_back(pi);
+    }
+    if (surfaces.empty())
+        for (const auto& [p, spec] : c.boundaries)
+            if (spec.type == "wall") c.surfacePatches.push_back(static_cast<int>(p));
+    std::sort(c.surfacePatches.begin(), c.surfacePatches.end());
+    if (out.has("lines")) {
+        const DeckNode lines = out["lines"];
+        for (std::size_t i = 0; i < lines.size(); ++i) {
+            const DeckNode l = lines.at(i);
+            c.lines.push_back({l["name"].string(), l["start"].vec3(), l["end"].vec3(),
+                               l["points"].integer()});
+        }
+    }
+    return c;
+}
+
+std::unique_ptr<flow::IncompressibleFlow> makeFlow(const io::Deck& deck, const CaseSetup& c) {
+    auto fl = std::make_unique<flow::IncompressibleFlow>(*c.mesh, c.flow);
+    for (const auto& [p, spec] : c.boundaries) flow::boundaryType(spec.type).apply(*fl, p, spec);
+    const DeckNode init = deck.root()["initial"];
+    const Vec3 U0 = init["U"].vec3();
+    const double p0 = init["p"].number();
+    const mesh::Mesh& m = *c.mesh;
+    const auto& s = c.flow;
+    for (core::Label i = 0; i < m.nCells; ++i) {
+        fl->U.cells[i] = U0;
+        fl->p.cells[i] = p0 / s.density - s.gravity.dot(m.C[i] - s.referencePoint);
+    }
+    if (init["field"].string() == "taylor_green") {
+        // u = A (-cos kx sin ky, sin kx cos ky), p = -A^2/4 (cos 2kx + cos 2ky) (Taylor & Green 1937)
+        const double k = init["wavenumber"].number(), A = init["amplitude"].number();
+        for (core::Label i = 0; i < m.nCells; ++i) {
+            const double x = m.C[i].x(), y = m.C[i].y();
+            fl->U.cells[i] = A * Vec3(-std::cos(k * x) * std::sin(k * y),
+                                      std::sin(k * x) * std::cos(k * y), 0);
+            fl->p.cells[i] = -0.25 * A * A * (std::cos(2 * k * x) + std::cos(2 * k * y));
+        }
+    }
+    fl->initialise();
+    return fl;
+}
+
+} // namespace freerun::app

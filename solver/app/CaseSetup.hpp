@@ -1,0 +1,51 @@
+#pragma once
+// From a validated deck to a ready solver: the mesh (generated or read), the flow
+// settings, boundary conditions checked against the mesh's patches, force groups and
+// output requests. Everything a user can get wrong is checked here, before any output is
+// written, and reported as io::DeckError naming the deck line and key.
+
+#include "mesh/Mesh.hpp"
+#include "solver/flow/Forces.hpp"
+#include "solver/flow/IncompressibleFlow.hpp"
+#include "solver/io/Deck.hpp"
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace freerun::app {
+
+struct LineProbe {
+    std::string name;
+    mesh::Vec3 start, end;
+    int points = 2;
+};
+
+struct CaseSetup {
+    std::string name;
+    std::filesystem::path outputDirectory;
+    std::unique_ptr<mesh::Mesh> mesh;
+    flow::FlowSettings flow;
+    bool transient = false;
+    int maxIterations = 1000;
+    double tolerance = 1e-6;
+    double endTime = 0, writeInterval = 0; ///< transient, s
+    int writeEvery = 0;                    ///< steady: iterations between field writes
+    std::vector<flow::ForceGroup> forces;
+    std::vector<int> surfacePatches;
+    std::vector<LineProbe> lines;
+    std::vector<std::pair<std::size_t, flow::BoundarySpec>> boundaries;
+};
+
+/// Builds or reads the mesh of the deck (throws io::DeckError for any problem, pointing at
+/// the mesh keys; mesh::MeshError messages are carried inside).
+std::unique_ptr<mesh::Mesh> buildMesh(const io::Deck& deck);
+
+/// Everything but the flow fields; validates boundary conditions against the mesh.
+CaseSetup setupCase(const io::Deck& deck);
+
+/// Creates the solver with boundary conditions and initial fields applied.
+std::unique_ptr<flow::IncompressibleFlow> makeFlow(const io::Deck& deck, const CaseSetup& setup);
+
+} // namespace freerun::app

@@ -1,0 +1,292 @@
+#include "Runner.hpp"
+
+#include "solver/core/Sampling.hpp"
+#include "solver/io/Csv.hpp"
+#include "solver/io/Json.hpp"
+#include "solver/io/VtkWriter.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iomanip>
+#include <ostream>
+#include <sstream>
+
+namespace freerun::app {
+
+std::atomic<bool> interruptRequested{false};
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using mesh::Vec3;
+namespace fs = std::filesystem;
+
+io::Json vec(const Vec3& v) {
+    io::Json a = io::Json::array();
+    for (int i = 0; i < 3; ++i) a.push_back(v[i]);
+    return a;
+}
+
+std::string formatDuration(double s) {
+    if (!std::isfinite(s) || s < 0) return "--";
+    char buf[32];
+    if (s < 60) std::snprintf(buf, sizeof buf, "%.0fs", s);
+    else if (s < 3600) std::snprintf(buf, sizeof buf, "%dm%02ds", int(s) / 60, int(s) % 60);
+    else std::snprintf(buf, sizeof buf, "%dh%02dm", int(s) / 3600, (int(s) / 60) % 60);
+    return buf;
+}
+
+// First cell where a field is not finite (divergence report).
+std::string firstBadCell(const flow::IncompressibleFlow& fl) {
+    const auto& m = fl.mesh();
+    for (core::Label c = 0; c < m.nCells; ++c) {
+        const bool badU = !fl.U.cells[c].allFinite();
+        const bool badP = !std::isfinite(fl.p.cells[c]);
+        if (badU || badP) {
+            std::ostringstream s;
+            s << "field " << (badU ? "U" : "p") << " in cell " << c << " at (" << m.C[c].x()
+              << ", " << m.C[c].y() << ", " << m.C[c].z() << ")";
+            return s.str();
+        }
+    }
+    return "residuals (fields still finite)";
+}
+
+class Outputs {
+public:
+    Outputs(const CaseSetup& c, const flow::IncompressibleFlow& fl)
+        : c_(c), fl_(fl), fields_(c.outputDirectory, "fields"),
+          surfaces_(c.outputDirectory, "surfaces"), locator_(*c.mesh) {
+        const std::vector<std::string> rc =
+            c.transient ? std::vector<std::string>{"step", "time", "Ux", "Uy", "Uz", "p",
+                                                   "continuity", "iterations_U", "iterations_p"}
+                        : std::vector<std::string>{"iteration", "Ux", "Uy", "Uz", "p",
+                                                   "continuity", "iterations_U", "iterations_p"};
+        residuals_ = std::make_unique<io::CsvWriter>(c.outputDirectory / "residuals.csv", rc);
+        if (!c.forces.empty()) {
+            std::vector<std::string> cols{c.transient ? "time" : "iteration"};
+            for (const auto& g : c.forces)
+                for (const char* part : {"Fx", "Fy", "Fz", "Fpx", "Fpy", "Fpz", "Fvx", "Fvy",
+                                         "Fvz", "Mx", "My", "Mz", "Cx", "Cy", "Cz"})
+                    cols.push_back(g.name + "_" + part);
+            forces_ = std::make_unique<io::CsvWriter>(c.outputDirectory / "forces.csv", cols);
+        }
+    }
+
+    void history(int it, double t, const flow::Residuals& r) {
+        if (c_.transient)
+            residuals_->row({double(it), t, r.Ux, r.Uy, r.Uz, r.p, r.continuity,
+                             double(r.iterationsU), double(r.iterationsP)});
+        else
+            residuals_->row({double(it), r.Ux, r.Uy, r.Uz, r.p, r.continuity,
+                             double(r.iterationsU), double(r.iterationsP)});
+        if (forces_) {
+            std::vector<double> row{c_.transient ? t : double(it)};
+            for (const auto& g : c_.forces) {
+                const auto f = flow::computeForces(fl_, g);
+                for (const Vec3& v : {f.force(), f.pressure, f.viscous, f.moment(), f.coefficient})
+                    row.insert(row.end(), {v.x(), v.y(), v.z()});
+            }
+            forces_->row(row);
+        }
+    }
+
+    void fields(double t, int index) {
+        const auto ps = fl_.staticPressureCells();
+        std::vector<double> prgh(fl_.p.cells.size());
+        for (std::size_t i = 0; i < prgh.size(); ++i) prgh[i] = fl_.settings().density * fl_.p.cells[i];
+        fields_.writeCells(*c_.mesh, t, index,
+                           {{"U", {}, fl_.U.cells}, {"p", ps, {}}, {"p_rgh", prgh, {}}});
+        if (!c_.surfacePatches.empty()) {
+            std::vector<double> pf;
+            std::vector<Vec3> tau;
+            for (int p : c_.surfacePatches) {
+                const auto& pa = c_.mesh->patches[static_cast<std::size_t>(p)];
+                for (core::Label f = pa.start; f < pa.start + pa.size; ++f)
+                    pf.push_back(fl_.staticPressureFace(f));
+                const auto t2 = flow::wallShearStress(fl_, static_cast<std::size_t>(p));
+                tau.insert(tau.end(), t2.begin(), t2.end());
+            }
+            surfaces_.writeSurfaces(*c_.mesh, t, index, c_.surfacePatches,
+                                    {{"p", pf, {}}, {"wallShearStress", {}, tau}});
+        }
+    }
+
+    void lines() {
+        if (c_.lines.empty()) return;
+        fs::create_directories(c_.outputDirectory / "lines");
+        core::GradientScheme grad(*c_.mesh, fl_.settings().gradient);
+        const auto gU = grad(fl_.U);
+        const auto gp = grad(fl_.p);
+        for (const auto& l : c_.lines) {
+            const fs::path file = c_.outputDirectory / "lines" / (l.name + ".csv");
+            io::CsvWriter w(file, {"distance", "x", "y", "z", "Ux", "Uy", "Uz", "p"});
+            for (const Vec3& x : core::linePoints(l.start, l.end, l.points)) {
+                const Vec3 u = core::sampleAt(locator_, fl_.U, gU, x);
+                const double pk = core::sampleAt(locator_, fl_.p, gp, x);
+                const auto& s = fl_.settings();
+                const double p = s.density * (pk + s.gravity.dot(x - s.referencePoint));
+                w.row({(x - l.start).norm(), x.x(), x.y(), x.z(), u.x(), u.y(), u.z(), p});
+            }
+        }
+    }
+
+    io::Json forcesJson() const {
+        io::Json all = io::Json::object();
+        for (const auto& g : c_.forces) {
+            const auto f = flow::computeForces(fl_, g);
+            io::Json j = io::Json::object();
+            j["force"] = vec(f.force());
+            j["pressure"] = vec(f.pressure);
+            j["viscous"] = vec(f.viscous);
+            j["moment"] = vec(f.moment());
+            j["coefficient"] = vec(f.coefficient);
+            j["moment_coefficient"] = vec(f.momentCoefficient);
+            all[g.name] = j;
+        }
+        return all;
+    }
+
+private:
+    const CaseSetup& c_;
+    const flow::IncompressibleFlow& fl_;
+    io::VtkSeries fields_, surfaces_;
+    core::PointLocator locator_;
+    std::unique_ptr<io::CsvWriter> residuals_, forces_;
+};
+
+} // namespace
+
+RunResult runCase(const io::Deck& deck, CaseSetup& c, int threads, std::ostream& out, bool tty) {
+    const auto t0 = Clock::now();
+    auto fl = makeFlow(deck, c);
+    fs::create_directories(c.outputDirectory);
+    Outputs outputs(c, *fl);
+
+    RunResult result;
+    flow::Residuals r;
+    int it = 0, written = 0;
+    double lastPrint = -1;
+    double firstMax = -1;
+    std::vector<Vec3> goodU = fl->U.cells;
+    std::vector<double> goodP = fl->p.cells;
+    auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+
+    auto progress = [&](bool force) {
+        const double now = elapsed();
+        if (!force && now - lastPrint < (tty ? 0.2 : 5.0)) return;
+        lastPrint = now;
+        std::ostringstream line;
+        line << std::scientific << std::setprecision(2);
+        double eta;
+        if (c.transient) {
+            eta = fl->time() > 0 ? now * (c.endTime - fl->time()) / fl->time() : NAN;
+            line << "step " << it << "  t = " << std::defaultfloat << std::setprecision(6)
+                 << fl->time() << " s" << std::scientific << std::setprecision(2);
+        } else {
+            // extrapolate the residual decay to the tolerance, capped by max_iterations
+            const double rate = (firstMax > 0 && it > 1 && r.max() < firstMax)
+                                    ? std::log(r.max() / firstMax) / (it - 1)
+                                    : 0.0;
+            double left = c.maxIterations - it;
+            if (rate < 0) left = std::min(left, std::log(c.tolerance / r.max()) / rate);
+            eta = it > 0 ? now / it * std::max(left, 0.0) : NAN;
+            line << "iteration " << it << "/" << c.maxIterations;
+        }
+        line << "  res U " << std::max({r.Ux, r.Uy, r.Uz}) << "  p " << r.p
+             << "  ETA " << formatDuration(eta);
+        if (tty) out << "\r" << line.str() << "   " << std::flush;
+        else out << line.str() << "\n" << std::flush;
+    };
+
+    auto diverged = [&] {
+        const bool nonFinite = !std::isfinite(r.max());
+        const bool blowUp = firstMax > 0 && r.max() > 1e6 * std::max(firstMax, 1e-12);
+        return nonFinite || blowUp || !fl->U.cells[0].allFinite();
+    };
+
+    std::string where;
+    const int maxIt = c.transient ? std::numeric_limits<int>::max() : c.maxIterations;
+    double nextWrite = c.writeInterval;
+    for (it = 1; it <= maxIt; ++it) {
+        try {
+            r = c.transient ? fl->step() : fl->iterate();
+        } catch (const core::SolverError&) {
+            r.Ux = NAN;
+        }
+        if (firstMax < 0) firstMax = r.max();
+        if (diverged()) {
+            where = firstBadCell(*fl);
+            fl->U.cells = goodU;
+            fl->p.cells = goodP;
+            fl->U.correctBoundary(&fl->phi);
+            fl->p.correctBoundary();
+            result = {3, "diverged"};
+            break;
+        }
+        goodU = fl->U.cells;
+        goodP = fl->p.cells;
+        outputs.history(it, fl->time(), r);
+        progress(false);
+        if (c.transient) {
+            if (fl->time() >= nextWrite - 1e-9 * c.flow.dt && fl->time() < c.endTime - 1e-9 * c.flow.dt) {
+                outputs.fields(fl->time(), ++written);
+                nextWrite += c.writeInterval;
+            }
+            if (fl->time() >= c.endTime - 1e-9 * c.flow.dt) {
+                result = {0, "completed"};
+                break;
+            }
+        } else {
+            if (r.max() < c.tolerance) {
+                result = {0, "converged"};
+                break;
+            }
+            if (c.writeEvery > 0 && it % c.writeEvery == 0) outputs.fields(it, ++written);
+        }
+        if (interruptRequested) {
+            result = {4, "interrupted"};
+            break;
+        }
+    }
+    if (result.status.empty()) result = {0, "max_iterations"};
+    if (it > maxIt) it = maxIt;
+    progress(true);
+    if (tty) out << "\n";
+
+    outputs.fields(c.transient ? fl->time() : it, ++written);
+    outputs.lines();
+
+    io::Json s = io::Json::object();
+    s["case"] = c.name;
+    s["status"] = result.status;
+    if (c.transient) {
+        s["steps"] = it;
+        s["time"] = fl->time();
+    } else {
+        s["iterations"] = it;
+    }
+    s["wall_time_s"] = elapsed();
+    s["cells"] = c.mesh->nCells;
+    s["ranks"] = 1;
+    s["threads"] = threads;
+    io::Json res = io::Json::object();
+    res["Ux"] = r.Ux;
+    res["Uy"] = r.Uy;
+    res["Uz"] = r.Uz;
+    res["p"] = r.p;
+    res["continuity"] = r.continuity;
+    s["residuals"] = res;
+    s["forces"] = outputs.forcesJson();
+    s["bodies"] = io::Json::array();
+    if (!where.empty()) s["diverged_at"] = where;
+    io::writeJsonAtomically(c.outputDirectory / "summary.json", s);
+    if (result.exitCode == 3)
+        out << "freerun: diverged at iteration " << it << ": " << where
+            << "; the last good state is written to " << c.outputDirectory.string() << "\n";
+    return result;
+}
+
+} // namespace freerun::app
