@@ -47,7 +47,11 @@ public:
     }
 
     const std::string& name() const { return name_; }
-    int line() const { return line_; }
+    /// Line of the next token.
+    int line() {
+        skipSpace();
+        return line_;
+    }
 
     void skipSpace() {
         const std::size_t n = text_.size();
@@ -111,8 +115,7 @@ public:
         const char* e = text_.data() + text_.size();
         long long v = 0;
         auto [p, ec] = std::from_chars(b, e, v);
-        if (ec != std::errc() || (p < e && isWordChar(*p) && *p != '-'))
-            fail("an integer");
+        if (ec != std::errc() || (p < e && isWordChar(*p) && *p != '-')) fail("an integer");
         if (v < std::numeric_limits<Label>::min() || v > std::numeric_limits<Label>::max())
             fail("an integer that fits in 32 bits");
         pos_ += static_cast<std::size_t>(p - b);
@@ -126,8 +129,7 @@ public:
         const char* e = text_.data() + text_.size();
         double v = 0;
         auto [p, ec] = std::from_chars(b, e, v);
-        if (ec != std::errc() || !std::isfinite(v) || (p < e && isWordChar(*p)))
-            fail("a number");
+        if (ec != std::errc() || !std::isfinite(v) || (p < e && isWordChar(*p))) fail("a number");
         pos_ += static_cast<std::size_t>(p - b);
         return v;
     }
@@ -209,8 +211,7 @@ private:
 
     static bool isWordChar(char c) {
         return !(c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v' ||
-                 c == ';' || c == '{' || c == '}' || c == '(' || c == ')' || c == '"' ||
-                 c == '\0');
+                 c == ';' || c == '{' || c == '}' || c == '(' || c == ')' || c == '"' || c == '\0');
     }
     std::string where() const { return name_ + ":" + std::to_string(line_) + ": "; }
     std::string found() const {
@@ -306,14 +307,12 @@ void readFaces(const fs::path& file, Label nPoints, std::vector<Label>& offsets,
             s.failAt(line, "expected face offsets from 0 to the size of the point list");
         for (std::size_t i = 0; i + 1 < offsets.size(); ++i)
             if (offsets[i + 1] - offsets[i] < 3)
-                s.failAt(line, "expected at least 3 points per face, face " +
-                                   std::to_string(i) + " has " +
-                                   std::to_string(offsets[i + 1] - offsets[i]));
+                s.failAt(line, "expected at least 3 points per face, face " + std::to_string(i) +
+                                   " has " + std::to_string(offsets[i + 1] - offsets[i]));
         for (Label p : pts)
             if (p < 0 || p >= nPoints)
-                s.failAt(s.line(), "face point " + std::to_string(p) +
-                                       " out of range (the mesh has " +
-                                       std::to_string(nPoints) + " points)");
+                s.failAt(line, "face point " + std::to_string(p) + " out of range (the mesh has " +
+                                   std::to_string(nPoints) + " points)");
     } else {
         const Label n = s.readLabel();
         if (n < 0) s.fail("a non-negative face count");
@@ -323,15 +322,16 @@ void readFaces(const fs::path& file, Label nPoints, std::vector<Label>& offsets,
         for (Label f = 0; f < n; ++f) {
             const int line = s.line();
             const Label k = s.readLabel();
-            if (k < 3) s.failAt(line, "expected a face of at least 3 points found " +
-                                          std::to_string(k));
+            if (k < 3)
+                s.failAt(line, "expected a face of at least 3 points found " + std::to_string(k));
             s.expect('(');
             for (Label i = 0; i < k; ++i) {
+                const int pline = s.line();
                 const Label p = s.readLabel();
                 if (p < 0 || p >= nPoints)
-                    s.failAt(s.line(), "face point " + std::to_string(p) +
-                                           " out of range (the mesh has " +
-                                           std::to_string(nPoints) + " points)");
+                    s.failAt(pline, "face point " + std::to_string(p) +
+                                        " out of range (the mesh has " + std::to_string(nPoints) +
+                                        " points)");
                 pts.push_back(p);
             }
             s.expect(')');
@@ -382,8 +382,8 @@ std::vector<FoamPatch> readBoundary(const fs::path& file, std::string& fileName)
                 Label x = 0;
                 auto [q, ec] = std::from_chars(v.data(), v.data() + v.size(), x);
                 if (ec != std::errc() || q != v.data() + v.size() || x < 0)
-                    s.failAt(line, "expected a non-negative integer for " + key + " found '" +
-                                       v + "'");
+                    s.failAt(line,
+                             "expected a non-negative integer for " + key + " found '" + v + "'");
                 return x;
             };
             if (key == "type") p.type = value;
@@ -394,8 +394,7 @@ std::vector<FoamPatch> readBoundary(const fs::path& file, std::string& fileName)
         }
         if (p.type.empty()) s.failAt(p.line, "patch '" + p.name + "' has no 'type' entry");
         if (p.nFaces < 0) s.failAt(p.line, "patch '" + p.name + "' has no 'nFaces' entry");
-        if (p.startFace < 0)
-            s.failAt(p.line, "patch '" + p.name + "' has no 'startFace' entry");
+        if (p.startFace < 0) s.failAt(p.line, "patch '" + p.name + "' has no 'startFace' entry");
         patches.push_back(std::move(p));
     }
     s.expect(')');
@@ -483,8 +482,7 @@ Mesh readFoamPolyMesh(const fs::path& dirIn, double scale) {
     // Cell -> faces (CSR).
     std::vector<Label> cellStart(static_cast<std::size_t>(nCells) + 1, 0);
     for (Label f = 0; f < nFaces; ++f) ++cellStart[static_cast<std::size_t>(owner[f]) + 1];
-    for (Label f = 0; f < nInternal; ++f)
-        ++cellStart[static_cast<std::size_t>(neighbour[f]) + 1];
+    for (Label f = 0; f < nInternal; ++f) ++cellStart[static_cast<std::size_t>(neighbour[f]) + 1];
     for (Label c = 0; c < nCells; ++c) {
         const Label k = cellStart[static_cast<std::size_t>(c) + 1];
         if (k < 4)
@@ -506,9 +504,9 @@ Mesh readFoamPolyMesh(const fs::path& dirIn, double scale) {
         if (types.back() == PatchType::empty && p.nFaces > 0) twoD = true;
     }
     auto faceSpan = [&](Label f) {
-        return std::span<const Label>(facePoints.data() + faceOffsets[f],
-                                      static_cast<std::size_t>(faceOffsets[f + 1] -
-                                                               faceOffsets[f]));
+        return std::span<const Label>(
+            facePoints.data() + faceOffsets[f],
+            static_cast<std::size_t>(faceOffsets[f + 1] - faceOffsets[f]));
     };
 
     // Periodic pairs: each pair once, separation from the mean face centres.
@@ -529,8 +527,8 @@ Mesh readFoamPolyMesh(const fs::path& dirIn, double scale) {
     for (std::size_t i = 0; i < foamPatches.size(); ++i) {
         if (types[i] != PatchType::cyclic) continue;
         const FoamPatch& a = foamPatches[i];
-        const std::string at = boundaryName + ":" + std::to_string(a.line) + ": cyclic patch '" +
-                               a.name + "': ";
+        const std::string at =
+            boundaryName + ":" + std::to_string(a.line) + ": cyclic patch '" + a.name + "': ";
         if (a.neighbourPatch.empty()) throw MeshError(at + "expected a neighbourPatch entry");
         if (a.transform == "rotational")
             throw MeshError(at + "expected a translational cyclic found transform rotational");
@@ -543,8 +541,7 @@ Mesh readFoamPolyMesh(const fs::path& dirIn, double scale) {
         if (j < i) continue; // pair added from the other side
         if (foamPatches[j].nFaces != a.nFaces)
             throw MeshError(at + "expected " + std::to_string(a.nFaces) + " faces on '" +
-                            a.neighbourPatch + "' found " +
-                            std::to_string(foamPatches[j].nFaces));
+                            a.neighbourPatch + "' found " + std::to_string(foamPatches[j].nFaces));
         pairs.push_back({a.name, foamPatches[j].name, meanCentre(foamPatches[j]) - meanCentre(a)});
     }
 
@@ -588,16 +585,18 @@ void appendScalar(std::string& out, double v) {
 }
 
 std::string header(const char* cls, const char* object, const std::string& note = {}) {
-    std::string h = "/*--------------------------------*- C++ -*----------------------------------*\\\n"
-                    "  Written by freerun\n"
-                    "\\*---------------------------------------------------------------------------*/\n"
-                    "FoamFile\n{\n    version     2.0;\n    format      ascii;\n    class       ";
+    std::string h =
+        "/*--------------------------------*- C++ -*----------------------------------*\\\n"
+        "  Written by freerun\n"
+        "\\*---------------------------------------------------------------------------*/\n"
+        "FoamFile\n{\n    version     2.0;\n    format      ascii;\n    class       ";
     h += cls;
     h += ";\n";
     if (!note.empty()) h += "    note        \"" + note + "\";\n";
     h += "    location    \"constant/polyMesh\";\n    object      ";
     h += object;
-    h += ";\n}\n// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //\n\n";
+    h +=
+        ";\n}\n// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //\n\n";
     return h;
 }
 
@@ -613,8 +612,9 @@ void writeFile(const fs::path& file, const std::string& text) {
     }
     std::error_code ec;
     fs::rename(tmp, file, ec);
-    if (ec) throw MeshError(file.string() + ": cannot rename from " + tmp.string() + ": " +
-                            ec.message());
+    if (ec)
+        throw MeshError(file.string() + ": cannot rename from " + tmp.string() + ": " +
+                        ec.message());
 }
 
 // One face as written: points (optionally reversed keeping the first point, then rotated).

@@ -45,8 +45,8 @@ bool onPath(const std::string& exe) {
 /// Runs an OpenFOAM utility in `caseDir`; returns its exit status, output in `log`.
 int runFoam(const std::string& utility, const fs::path& caseDir, std::string& log) {
     const fs::path logFile = caseDir / (utility + ".log");
-    const std::string cmd = std::string("cd '") + caseDir.string() + "' && " + foamEnv +
-                            utility + " -case . > '" + logFile.string() + "' 2>&1";
+    const std::string cmd = std::string("cd '") + caseDir.string() + "' && " + foamEnv + utility +
+                            " -case . > '" + logFile.string() + "' 2>&1";
     const int rc = std::system(cmd.c_str());
     log = slurp(logFile);
     return rc;
@@ -211,8 +211,8 @@ TEST(FoamPolyMesh, WriterRoundTrip3DPerturbed) {
     s.cells = {5, 4, 6};
     s.perturbation = 0.25;
     s.patchNames = {"xlo", "xhi", "sym", "wall", "zlo", "zhi"};
-    s.patchTypes = {PatchType::patch,  PatchType::patch, PatchType::symmetry,
-                    PatchType::wall,   PatchType::cyclic, PatchType::cyclic};
+    s.patchTypes = {PatchType::patch, PatchType::patch,  PatchType::symmetry,
+                    PatchType::wall,  PatchType::cyclic, PatchType::cyclic};
     const Mesh box = makeBox(s);
     const fs::path dir = scratch("roundTrip3D");
     writeFoamPolyMesh(box, dir);
@@ -257,7 +257,8 @@ TEST(FoamPolyMesh, TruncatedFacesNamesFileAndLine) {
     while (faces.back() == '\n' || faces.back() == ')') faces.pop_back();
     spit(pm / "faces", faces);
     const std::string msg = readError(pm);
-    const std::string where = (pm / "faces").string() + ":" + std::to_string(lineCount(faces)) + ":";
+    const std::string where =
+        (pm / "faces").string() + ":" + std::to_string(lineCount(faces)) + ":";
     EXPECT_NE(msg.find(where), std::string::npos) << msg << "\nwanted " << where;
     EXPECT_NE(msg.find("found end of file"), std::string::npos) << msg;
 }
@@ -304,11 +305,10 @@ TEST(FoamPolyMesh, BoundaryErrors) {
     msg = readError(pm);
     EXPECT_NE(msg.find("expected startFace"), std::string::npos) << msg;
     // binary format
-    spit(pm / "boundary", std::regex_replace(good, std::regex("format      ascii"),
-                                             "format      binary"));
+    spit(pm / "boundary",
+         std::regex_replace(good, std::regex("format      ascii"), "format      binary"));
     msg = readError(pm);
-    EXPECT_NE(msg.find("boundary:7: expected format ascii found binary"), std::string::npos)
-        << msg;
+    EXPECT_NE(msg.find("boundary:7: expected format ascii found binary"), std::string::npos) << msg;
 }
 
 TEST(FoamPolyMesh, FaceCompactListAndComments) {
