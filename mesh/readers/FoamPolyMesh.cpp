@@ -115,7 +115,7 @@ public:
         const char* e = text_.data() + text_.size();
         long long v = 0;
         auto [p, ec] = std::from_chars(b, e, v);
-        if (ec != std::errc() || (p < e && isWordChar(*p) && *p != '-')) fail("an integer");
+        if (ec != std::errc() || (p < e && isWordChar(*p))) fail("an integer");
         if (v < std::numeric_limits<Label>::min() || v > std::numeric_limits<Label>::max())
             fail("an integer that fits in 32 bits");
         pos_ += static_cast<std::size_t>(p - b);
@@ -402,6 +402,48 @@ std::vector<FoamPatch> readBoundary(const fs::path& file, std::string& fileName)
     return patches;
 }
 
+/// constant/polyMesh/cellZones (optional): name { type cellZone; cellLabels List<label> n(...); }
+std::vector<CellZone> readCellZones(const fs::path& file, Label nCells) {
+    std::vector<CellZone> zones;
+    std::error_code ec;
+    if (!fs::exists(file, ec)) return zones;
+    FoamScanner s(file);
+    readHeader(s);
+    const Label n = s.readLabel();
+    s.expect('(');
+    for (Label i = 0; i < n; ++i) {
+        CellZone z;
+        const int zline = s.line();
+        z.name = s.readWord();
+        s.expect('{');
+        bool haveCells = false;
+        while (!s.accept('}')) {
+            const std::string key = s.readWord();
+            if (key == "cellLabels") {
+                if (s.nextIsWord("List<label>")) s.readWord();
+                const int line = s.line();
+                readLabelList(s, z.cells);
+                for (Label c : z.cells)
+                    if (c < 0 || c >= nCells)
+                        s.failAt(line, "expected cell labels below " + std::to_string(nCells) +
+                                           " found " + std::to_string(c));
+                s.expect(';');
+                haveCells = true;
+            } else if (s.peek() == '{') {
+                s.skipBlock();
+            } else {
+                s.readValue();
+                s.expect(';');
+            }
+        }
+        if (!haveCells) s.failAt(zline, "zone '" + z.name + "' has no cellLabels entry");
+        zones.push_back(std::move(z));
+    }
+    s.expect(')');
+    expectEnd(s);
+    return zones;
+}
+
 PatchType foamPatchType(const FoamPatch& p, const std::string& file) {
     if (p.type == "wall") return PatchType::wall;
     if (p.type == "symmetryPlane" || p.type == "symmetry") return PatchType::symmetry;
@@ -563,6 +605,7 @@ Mesh readFoamPolyMesh(const fs::path& dirIn, double scale) {
             b.tagBoundaryFace(p.name, faceSpan(f));
     for (const auto& pr : pairs) b.addCyclic(pr.a, pr.b, pr.sep);
     b.setDimension(twoD ? 2 : 3);
+    for (auto& z : readCellZones(dir / "cellZones", nCells)) b.addZone(z.name, std::move(z.cells));
     return b.build();
 }
 
@@ -812,6 +855,27 @@ void writeFoamPolyMesh(const Mesh& m, const fs::path& caseDir) {
     }
     s += ")\n";
     writeFile(dir / "boundary", s);
+
+    const fs::path zonesFile = dir / "cellZones";
+    if (m.zones.empty()) {
+        fs::remove(zonesFile, ec); // a stale file would attach old zones to this mesh
+        return;
+    }
+    s = header("regIOobject", "cellZones");
+    appendLabel(s, static_cast<long long>(m.zones.size()));
+    s += "\n(\n";
+    for (const auto& z : m.zones) {
+        s += z.name + "\n{\n    type cellZone;\n    cellLabels List<label> ";
+        appendLabel(s, static_cast<long long>(z.cells.size()));
+        s += "\n(\n";
+        for (Label c : z.cells) {
+            appendLabel(s, c);
+            s += '\n';
+        }
+        s += ");\n}\n";
+    }
+    s += ")\n";
+    writeFile(zonesFile, s);
 }
 
 } // namespace freerun::mesh

@@ -1,5 +1,6 @@
 // Gmsh MSH 4.1 reader against meshes made by the gmsh executable (setup.sh installs it;
 // a missing gmsh is a failure) and against small hand-written files.
+#include "mesh/readers/FoamPolyMesh.hpp"
 #include "mesh/readers/GmshMsh.hpp"
 
 #include <gtest/gtest.h>
@@ -10,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <regex>
 #include <sstream>
 
 using namespace freerun::mesh;
@@ -352,4 +354,73 @@ Mesh.MeshSizeMax = 0.5;
                   std::string::npos)
             << e.what();
     }
+}
+
+TEST(GmshMsh, ConvertedToOpenFoamPassesCheckMesh) {
+    // prisms and tets in one mesh: an extruded layer under a tetrahedral block
+    const fs::path msh = meshGeo("mixed", R"(
+Point(1) = {0, 0, 0, 0.25}; Point(2) = {2, 0, 0, 0.25};
+Point(3) = {2, 1, 0, 0.25}; Point(4) = {0, 1, 0, 0.25};
+Line(1) = {1, 2}; Line(2) = {2, 3}; Line(3) = {3, 4}; Line(4) = {4, 1};
+Curve Loop(1) = {1, 2, 3, 4};
+Plane Surface(1) = {1};
+a[] = Extrude {0, 0, 0.1} { Surface{1}; Layers{2}; Recombine; };
+b[] = Extrude {0, 0, 0.4} { Surface{a[0]}; };
+Physical Surface("inlet") = {a[5], b[5]};
+Physical Surface("outlet") = {a[3], b[3]};
+Physical Surface("walls") = {1, a[2], a[4], b[0], b[2], b[4]};
+Physical Volume("fluid") = {a[1], b[1]};
+)");
+    const Mesh m = readGmshMsh(msh, 1.0, {{"walls", PatchType::wall}});
+    const auto nf = facesPerCell(m);
+    EXPECT_GT(std::count(nf.begin(), nf.end(), 5), 0); // prisms
+    EXPECT_GT(std::count(nf.begin(), nf.end(), 4), 0); // tetrahedra
+    EXPECT_NEAR(m.totalVolume(), 1.0, 1e-10);
+    EXPECT_NEAR(patchArea(m, "inlet") / 0.5, 1.0, 1e-10);
+    expectClosedPositiveCells(m);
+
+    const fs::path dir = msh.parent_path() / "foam";
+    writeFoamPolyMesh(m, dir);
+    const Mesh back = readFoamPolyMesh(dir);
+    EXPECT_EQ(back.nCells, m.nCells);
+    EXPECT_NEAR(back.totalVolume(), 1.0, 1e-10);
+    double maxDc = 0;
+    for (Label c = 0; c < m.nCells; ++c) maxDc = std::max(maxDc, (m.C[c] - back.C[c]).norm());
+    EXPECT_LT(maxDc, 1e-12);
+    ASSERT_EQ(back.zones.size(), 1u);
+    EXPECT_EQ(back.zones[0].name, "fluid");
+    expectZoneHoldsAll(back, "fluid");
+    EXPECT_EQ(back.patch("walls").type, PatchType::wall);
+
+    // OpenFOAM's own verdict
+    ASSERT_EQ(std::system("command -v checkMesh > /dev/null 2>&1"), 0)
+        << "OpenFOAM checkMesh not on PATH: run setup.sh (Debian package openfoam)";
+    fs::create_directories(dir / "system");
+    spit(dir / "system" / "controlDict",
+         "FoamFile { version 2.0; format ascii; class dictionary; object controlDict; }\n"
+         "application simpleFoam;\nstartFrom startTime;\nstartTime 0;\nstopAt endTime;\n"
+         "endTime 1;\ndeltaT 1;\nwriteControl timeStep;\nwriteInterval 1;\n"
+         "writeFormat ascii;\nwritePrecision 17;\nwriteCompression off;\n"
+         "timeFormat general;\ntimePrecision 6;\nrunTimeModifiable false;\n");
+    spit(dir / "system" / "fvSchemes",
+         "FoamFile { version 2.0; format ascii; class dictionary; object fvSchemes; }\n"
+         "ddtSchemes { default steadyState; }\ngradSchemes { default Gauss linear; }\n"
+         "divSchemes { default none; }\nlaplacianSchemes { default Gauss linear corrected; }\n"
+         "interpolationSchemes { default linear; }\nsnGradSchemes { default corrected; }\n");
+    spit(dir / "system" / "fvSolution",
+         "FoamFile { version 2.0; format ascii; class dictionary; object fvSolution; }\n");
+    const std::string cmd = "cd '" + dir.string() +
+                            "' && WM_PROJECT_DIR=/usr/share/openfoam checkMesh -case . > "
+                            "checkMesh.log 2>&1";
+    EXPECT_EQ(std::system(cmd.c_str()), 0);
+    const std::string log = slurp(dir / "checkMesh.log");
+    EXPECT_NE(log.find("\nMesh OK."), std::string::npos) << log;
+    std::smatch mm;
+    ASSERT_TRUE(std::regex_search(log, mm, std::regex(R"(\n\s*cells:\s+([0-9]+))"))) << log;
+    EXPECT_EQ(std::stoi(mm[1]), m.nCells);
+    ASSERT_TRUE(std::regex_search(log, mm, std::regex(R"(cell zones:\s+([0-9]+))"))) << log;
+    EXPECT_EQ(std::stoi(mm[1]), 1);
+    ASSERT_TRUE(std::regex_search(log, mm, std::regex(R"(Total volume = ([0-9.eE+-]+?)\.\s)")))
+        << log;
+    EXPECT_NEAR(std::stod(mm[1]), 1.0, 1e-10);
 }
