@@ -1,6 +1,172 @@
-// The `freerun` command (placeholder until the app lands).
-#include <cstdio>
-int main() {
-    std::puts("freerun 0.1.0");
-    return 0;
+// The `freerun` command: run, check and mesh a case deck. The only place that prints to
+// the console and chooses exit codes (DESIGN.md): 0 success, 2 bad input, 3 diverged,
+// 4 interrupted.
+
+#include "CaseSetup.hpp"
+#include "Runner.hpp"
+
+#include "mesh/Quality.hpp"
+#include "mesh/readers/FoamPolyMesh.hpp"
+#include "solver/io/DeckSchema.hpp"
+#include "solver/io/VtkWriter.hpp"
+
+#include <csignal>
+#include <cstring>
+#include <filesystem>
+#include <iostream>
+#include <omp.h>
+#include <optional>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+namespace {
+
+const char* kUsage = R"(freerun: incompressible RANS flow and 6-DOF motion of underwater vehicles
+
+usage:
+  freerun run   CASE.yaml [--threads T] [--set key.path=value ...]
+  freerun check CASE.yaml [--set key.path=value ...]
+  freerun mesh  CASE.yaml [--set key.path=value ...] [--openfoam DIR]
+  freerun deck-reference          print the deck reference (docs/deck-reference.md)
+  freerun --help | --version
+
+commands:
+  run     validate the deck and the mesh, solve, and write results to output.directory
+          (default: results/ next to the deck): summary.json, residuals.csv, forces.csv,
+          fields.pvd (+.vtu), surfaces.pvd (+.vtp), lines/*.csv
+  check   validate the deck and the mesh and print the resolved settings; writes nothing
+  mesh    build or read the mesh, print a quality report (checkMesh-like) and write
+          mesh.vtu (with non-orthogonality and skewness) to the output directory;
+          --openfoam DIR also writes DIR/constant/polyMesh for OpenFOAM
+
+options:
+  --set key.path=value   override a deck value (repeatable), type-checked like the deck,
+                         e.g. --set fluid.kinematic_viscosity=1e-3 --set mesh.cells=[64,64,1]
+  --threads T            OpenMP threads (default: OMP_NUM_THREADS or all cores)
+
+exit codes: 0 success, 2 bad input (deck, mesh, options), 3 diverged, 4 interrupted
+)";
+
+struct Args {
+    std::string command;
+    std::string deck;
+    std::vector<std::string> overrides;
+    int threads = 0;
+    std::string openfoamDir;
+};
+
+struct UsageError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+Args parse(int argc, char** argv) {
+    Args a;
+    std::vector<std::string> v(argv + 1, argv + argc);
+    for (std::size_t i = 0; i < v.size(); ++i) {
+        const std::string& s = v[i];
+        auto value = [&](const char* opt) {
+            if (i + 1 >= v.size()) throw UsageError(std::string(opt) + " needs a value");
+            return v[++i];
+        };
+        if (s == "--help" || s == "-h") {
+            a.command = "--help";
+            return a;
+        }
+        if (s == "--version") {
+            a.command = "--version";
+            return a;
+        }
+        if (s == "--set") a.overrides.push_back(value("--set"));
+        else if (s.rfind("--set=", 0) == 0) a.overrides.push_back(s.substr(6));
+        else if (s == "--threads") {
+            const std::string t = value("--threads");
+            char* end = nullptr;
+            const long n = std::strtol(t.c_str(), &end, 10);
+            if (!end || *end || n < 1 || n > 4096)
+                throw UsageError("--threads: found '" + t + "', expected a whole number >= 1");
+            a.threads = static_cast<int>(n);
+        } else if (s == "--openfoam") a.openfoamDir = value("--openfoam");
+        else if (!s.empty() && s[0] == '-') throw UsageError("unknown option '" + s + "'");
+        else if (a.command.empty()) a.command = s;
+        else if (a.deck.empty()) a.deck = s;
+        else throw UsageError("unexpected argument '" + s + "'");
+    }
+    return a;
+}
+
+void onSignal(int) { freerun::app::interruptRequested = true; }
+
+int runCommand(const Args& a) {
+    using namespace freerun;
+    if (a.deck.empty()) throw UsageError("'" + a.command + "' needs a case deck (CASE.yaml)");
+    const io::Deck deck = io::Deck::load(a.deck, a.overrides);
+    if (a.command == "mesh") {
+        auto m = app::buildMesh(deck);
+        const auto q = mesh::assessQuality(*m);
+        std::cout << mesh::formatQualityReport(q);
+        const auto dir = deck.resolve(deck.root()["output"]["directory"].string());
+        std::filesystem::create_directories(dir);
+        io::writeMeshVtu(*m, dir / "mesh.vtu",
+                         {{"nonOrthogonality", q.nonOrthogonality, {}}, {"skewness", q.skewness, {}}});
+        std::cout << "wrote " << (dir / "mesh.vtu").string() << "\n";
+        if (!a.openfoamDir.empty()) {
+            mesh::writeFoamPolyMesh(*m, a.openfoamDir);
+            std::cout << "wrote " << a.openfoamDir << "/constant/polyMesh\n";
+        }
+        return 0;
+    }
+    app::CaseSetup setup = app::setupCase(deck);
+    if (a.command == "check") {
+        std::cout << deck.resolvedYaml() << "\n";
+        std::cout << "# mesh: " << setup.mesh->nCells << " cells, " << setup.mesh->nFaces()
+                  << " faces, " << setup.mesh->patches.size() << " patches\n";
+        std::cout << "# deck OK\n";
+        return 0;
+    }
+    if (a.threads > 0) omp_set_num_threads(a.threads);
+    std::signal(SIGINT, onSignal);
+    std::signal(SIGTERM, onSignal);
+    std::cout << "freerun: case " << setup.name << ", " << setup.mesh->nCells << " cells, "
+              << (setup.transient ? "transient" : "steady") << ", results in "
+              << setup.outputDirectory.string() << "\n";
+    const auto r = app::runCase(deck, setup, omp_get_max_threads(), std::cout, isatty(1));
+    std::cout << "freerun: " << r.status << "\n";
+    return r.exitCode;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    using namespace freerun;
+    try {
+        const Args a = parse(argc, argv);
+        if (a.command.empty() || a.command == "--help" || a.command == "help") {
+            std::cout << kUsage;
+            return a.command.empty() ? 2 : 0;
+        }
+        if (a.command == "--version") {
+            std::cout << "freerun 0.1.0\n";
+            return 0;
+        }
+        if (a.command == "deck-reference") {
+            std::cout << io::deckReferenceMarkdown();
+            return 0;
+        }
+        if (a.command != "run" && a.command != "check" && a.command != "mesh")
+            throw UsageError("unknown command '" + a.command + "' (expected run, check or mesh)");
+        return runCommand(a);
+    } catch (const UsageError& e) {
+        std::cerr << "freerun: " << e.what() << "\n(see freerun --help)\n";
+        return 2;
+    } catch (const io::DeckError& e) {
+        std::cerr << "freerun: error: " << e.what() << "\n";
+        return 2;
+    } catch (const mesh::MeshError& e) {
+        std::cerr << "freerun: mesh error: " << e.what() << "\n";
+        return 2;
+    } catch (const std::exception& e) {
+        std::cerr << "freerun: error: " << e.what() << "\n";
+        return 1;
+    }
 }
