@@ -1,0 +1,284 @@
+#include "solver/io/DeckSchema.hpp"
+
+#include "solver/io/Deck.hpp"
+
+namespace freerun::io {
+
+namespace {
+
+// ---- shared pieces ----
+
+Schema patchType() {
+    return oneOf({"patch", "wall", "symmetry", "empty", "cyclic"});
+}
+
+Schema boxSide(const std::string& side) {
+    return mapOf({
+        withDefault("name", text(), side, "Patch name of this side."),
+        withDefault("type", patchType(), "patch", "Patch type of this side."),
+    });
+}
+
+Schema linearSolver(std::vector<std::string> solvers, std::vector<std::string> preconditioners,
+                    const std::string& maxIterations) {
+    const std::string solver = solvers.front();
+    const std::string preconditioner = preconditioners.front();
+    return mapOf({
+        withDefault("solver", oneOf(std::move(solvers)), solver, "Krylov or stationary solver."),
+        withDefault("preconditioner", oneOf(std::move(preconditioners)), preconditioner,
+                    "Preconditioner of the solver."),
+        withDefault("tolerance", number().gt(0), "1e-12", "Absolute residual tolerance."),
+        withDefault("relative_tolerance", number().ge(0).lt(1), "0.01",
+                    "Stop when the residual fell by this factor (0 = absolute tolerance only)."),
+        withDefault("max_iterations", integer().ge(1), maxIterations, "Iteration limit per solve."),
+    });
+}
+
+// ---- semantic checks ----
+
+void checkBoxIfBox(const DeckNode& box) {
+    if (box["type"].string() != "box") return;
+    const auto lo = box["min"].vec3();
+    const auto hi = box["max"].vec3();
+    for (int d = 0; d < 3; ++d) {
+        if (hi[d] <= lo[d]) {
+            throw box["max"].error("max[" + std::to_string(d) + "] = " + formatNumber(hi[d]) +
+                                       " <= min[" + std::to_string(d) +
+                                       "] = " + formatNumber(lo[d]),
+                                   "max > min in every direction");
+        }
+    }
+}
+
+void checkTransientHasTime(const DeckNode& root) {
+    if (root["solver"]["algorithm"].string() == "pimple" && !root.has("time"))
+        throw root["solver"]["algorithm"].error(
+            "pimple (a transient algorithm) without a 'time' section",
+            "time.step and time.end for pimple");
+}
+
+// ---- the table ----
+
+Schema makeDeckSchema() {
+    const Schema mesh = variantOf({
+        {"box",
+         "Structured box of hexahedra, optionally graded and perturbed.",
+         {
+             required("min", vec3("m"), "Lower corner."),
+             required("max", vec3("m"), "Upper corner."),
+             required("cells", integerList(3).ge(1), "Cells in x, y, z."),
+             withDefault("grading", numberList(3).gt(0), "[1, 1, 1]",
+                         "Last/first cell size ratio in x, y, z."),
+             withDefault("two_d", boolean(), "false", "One cell in z, z sides `empty`."),
+             withDefault("perturbation", number().ge(0).lt(0.3), "0",
+                         "Random interior point displacement, fraction of the local spacing."),
+             withDefault("seed", integer(), "12345", "Random seed of the perturbation."),
+             section("patches",
+                     mapOf({
+                         optional("xmin", boxSide("xmin"), "patch `xmin`", "Side x = min."),
+                         optional("xmax", boxSide("xmax"), "patch `xmax`", "Side x = max."),
+                         optional("ymin", boxSide("ymin"), "patch `ymin`", "Side y = min."),
+                         optional("ymax", boxSide("ymax"), "patch `ymax`", "Side y = max."),
+                         optional("zmin", boxSide("zmin"), "patch `zmin`", "Side z = min."),
+                         optional("zmax", boxSide("zmax"), "patch `zmax`", "Side z = max."),
+                     }),
+                     "Name and type of each side."),
+         }},
+        {"cylinder",
+         "O-grid around a circular cylinder in a rectangular domain; patches cylinder, inlet, "
+         "outlet, top, bottom, frontAndBack.",
+         {
+             withDefault("diameter", number("m").gt(0), "1", "Cylinder diameter."),
+             withDefault("centre", vec3("m"), "[0, 0, 0]", "Cylinder axis position."),
+             withDefault("upstream", number("m").gt(0), "20", "Inlet distance from the centre."),
+             withDefault("downstream", number("m").gt(0), "40", "Outlet distance from the centre."),
+             withDefault("half_height", number("m").gt(0), "20",
+                         "Top/bottom distance from the centre."),
+             withDefault("cells_around", integer().ge(8).multipleOf(4), "128",
+                         "Cells around the circumference."),
+             withDefault("cells_radial", integer().ge(2), "96", "Cells from the wall outwards."),
+             withDefault("first_cell_height", number("m").gt(0), "0.01",
+                         "Wall-normal size of the first cell."),
+             withDefault("thickness", number("m").gt(0), "0.1", "Span (one cell, z)."),
+         }},
+        {"openfoam",
+         "OpenFOAM polyMesh.",
+         {
+             required("path", text(), "polyMesh folder or case folder, relative to the deck."),
+             withDefault("scale", number().gt(0), "1", "Factor applied to the points."),
+         }},
+        {"gmsh",
+         "Gmsh mesh file.",
+         {
+             required("file", text(), ".msh 4.1 ASCII file, relative to the deck."),
+             withDefault("scale", number().gt(0), "1", "Factor applied to the points."),
+             section("patch_types", dictOf("patch", patchType()),
+                     "Type of each physical group used as a patch (default patch)."),
+         }},
+    });
+
+    const Schema fluid = mapOf({
+        required("density", number("kg/m^3").gt(0), "Density rho."),
+        required("kinematic_viscosity", number("m^2/s").gt(0), "Kinematic viscosity nu."),
+        withDefault("gravity", vec3("m/s^2"), "[0, 0, -9.81]", "Gravity, earth frame (z up)."),
+        withDefault("reference_point", vec3("m"), "[0, 0, 0]", "Where p = p_rgh."),
+    });
+
+    const Schema solver = mapOf({
+        withDefault("algorithm", oneOf({"simple", "simplec", "pimple"}), "simple",
+                    "Pressure-velocity coupling; pimple is transient and needs `time`."),
+        withDefault("max_iterations", integer().ge(1), "1000",
+                    "Steady runs stop here if not converged earlier."),
+        withDefault("tolerance", number().gt(0), "1e-6",
+                    "Steady convergence target on the scaled residuals."),
+        section("relaxation",
+                mapOf({
+                    withDefault("U", number().gt(0).le(1), "0.7", "Velocity under-relaxation."),
+                    withDefault("p", number().gt(0).le(1), "0.3", "Pressure under-relaxation."),
+                }),
+                "Under-relaxation factors."),
+        withDefault("outer_correctors", integer().ge(1), "1", "PIMPLE outer iterations per step."),
+        withDefault("inner_correctors", integer().ge(1), "2",
+                    "Pressure corrections per outer iteration (PIMPLE)."),
+        withDefault("non_orthogonal_correctors", integer().ge(0), "1",
+                    "Extra pressure solves for the non-orthogonal correction."),
+        withDefault("outer_tolerance", number().gt(0), "1e-6",
+                    "PIMPLE outer loop exits when the residuals fall below this."),
+        section(
+            "linear",
+            mapOf({
+                section(
+                    "U",
+                    linearSolver({"bicgstab", "gauss_seidel"}, {"ilu", "jacobi", "none"}, "500"),
+                    "Momentum equations."),
+                section("p",
+                        linearSolver({"cg", "bicgstab"}, {"ic", "ilu", "jacobi", "none"}, "1000"),
+                        "Pressure equation."),
+            }),
+            "Linear solvers."),
+    });
+
+    const Schema schemes = mapOf({
+        withDefault("convection",
+                    oneOf({"upwind", "linear_upwind", "limited_linear", "van_leer", "linear"}),
+                    "linear_upwind", "Convection scheme (deferred correction)."),
+        withDefault("gradient", oneOf({"gauss", "least_squares"}), "least_squares",
+                    "Cell gradient scheme."),
+        withDefault("gradient_limiter", oneOf({"none", "barth_jespersen", "venkatakrishnan"}),
+                    "none", "Gradient limiter."),
+        withDefault("time", oneOf({"bdf1", "bdf2"}), "bdf2", "Time scheme (transient)."),
+    });
+
+    const Schema time = mapOf({
+        required("step", number("s").gt(0), "Time step."),
+        required("end", number("s").gt(0), "End time."),
+        derived(
+            "write_interval", number("s").gt(0), "`time.end`",
+            [](const DeckNode& t, const std::filesystem::path&) {
+                return formatNumber(t["end"].number());
+            },
+            "Simulated time between field writes."),
+    });
+
+    const Schema initial = mapOf({
+        withDefault("U", vec3("m/s"), "[0, 0, 0]", "Uniform initial velocity."),
+        withDefault("p", number("Pa"), "0", "Uniform initial pressure."),
+        withDefault("field", oneOf({"none", "taylor_green"}), "none",
+                    "Analytic initial field replacing U and p."),
+        withDefault("wavenumber", number("1/m").gt(0), "1", "Wavenumber of the analytic field."),
+        withDefault("amplitude", number("m/s").gt(0), "1", "Velocity amplitude of the field."),
+    });
+
+    const Schema boundaryCondition = variantOf({
+        {"wall",
+         "No-slip wall, moving if velocity is not zero.",
+         {withDefault("velocity", vec3("m/s"), "[0, 0, 0]", "Wall velocity.")}},
+        {"velocity_inlet",
+         "Fixed velocity, zero-gradient pressure.",
+         {required("velocity", vec3("m/s"), "Inlet velocity.")}},
+        {"pressure_outlet",
+         "Fixed pressure, zero-gradient velocity.",
+         {withDefault("pressure", number("Pa"), "0", "Outlet pressure.")}},
+        {"symmetry", "Symmetry plane.", {}},
+        {"slip", "Free-slip wall.", {}},
+        {"zero_gradient", "Zero normal gradient of all fields.", {}},
+        {"fixed_value",
+         "Fixed velocity, and pressure if given.",
+         {required("velocity", vec3("m/s"), "Velocity."),
+          optional("pressure", number("Pa"), "zero-gradient pressure", "Pressure.")}},
+        {"cyclic", "Periodic pair (mesh patch of type cyclic).", {}},
+        {"empty", "Unused direction of a 2-D case.", {}},
+    });
+
+    const Schema sources = mapOf({
+        withDefault("pressure_gradient", vec3("Pa/m"), "[0, 0, 0]",
+                    "Uniform driving -grad p, e.g. a periodic channel."),
+    });
+
+    const Schema force = mapOf({
+        required("name", text(), "Name of the force group in outputs."),
+        required("patches", listOf(text()).minItems(1), "Patches summed into the group."),
+        section("reference",
+                mapOf({
+                    withDefault("point", vec3("m"), "[0, 0, 0]", "Moment reference point."),
+                    withDefault("area", number("m^2").gt(0), "1", "Reference area."),
+                    withDefault("length", number("m").gt(0), "1", "Reference length."),
+                    withDefault("speed", number("m/s").gt(0), "1", "Reference speed."),
+                }),
+                "Reference values of the coefficients."),
+    });
+
+    const Schema output = mapOf({
+        withDefault("directory", text(), "results", "Results folder, relative to the deck."),
+        withDefault("write_interval", integer().ge(0), "0",
+                    "Steady: iterations between field writes (0 = final only)."),
+        withDefault("surfaces", listOf(text()), "[]",
+                    "Patches written as surfaces (empty = all wall patches)."),
+    });
+
+    return mapOf({
+                     derived(
+                         "case", text(), "the deck file's stem",
+                         [](const DeckNode&, const std::filesystem::path& file) {
+                             return "'" + file.stem().string() + "'";
+                         },
+                         "Case name."),
+                     required("mesh", mesh.check(checkBoxIfBox), "Mesh: generated or read."),
+                     required("fluid", fluid, "Fluid properties."),
+                     section("solver", solver, "Solution algorithm and linear solvers."),
+                     section("schemes", schemes, "Discretisation schemes."),
+                     optional("time", time, "steady run", "Transient run control (pimple only)."),
+                     section("initial", initial, "Initial conditions."),
+                     required("boundary", dictOf("patch", boundaryCondition).minItems(1),
+                              "Boundary condition of each mesh patch."),
+                     section("sources", sources, "Momentum sources."),
+                     section("forces", listOf(force), "Force groups reported in outputs."),
+                     section("output", output, "What is written, where."),
+                 })
+        .check(checkTransientHasTime);
+}
+
+} // namespace
+
+const Schema& deckSchema() {
+    static const Schema schema = makeDeckSchema();
+    return schema;
+}
+
+std::string deckReferenceMarkdown() {
+    std::string md = "# Case deck reference\n\n"
+                     "<!-- Generated from solver/io/DeckSchema.cpp; do not edit. Regenerate "
+                     "with FREERUN_UPDATE_DOCS=1 ./test_deck_reference -->\n\n"
+                     "A case deck is a YAML file (`case.yaml`). Units are SI. Paths are "
+                     "relative to the deck's folder. Any key can be changed from the command "
+                     "line with `--set key.path=value` (the value is YAML, e.g. `1e-3`, "
+                     "`[1, 0, 0]`, `true`; a number indexes a list, e.g. `forces.0.name`). "
+                     "`freerun check CASE.yaml` prints the deck with all defaults filled in.\n\n"
+                     "Keys written `<patch>` are names chosen by the user; `<i>` is a list "
+                     "index. A key that is a map with type `map by type` takes its other keys "
+                     "from the `type` given; they are listed after each section.\n\n";
+    md += referenceMarkdown(deckSchema());
+    return md;
+}
+
+} // namespace freerun::io
