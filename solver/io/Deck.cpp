@@ -9,6 +9,7 @@
 #include <cmath>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -472,6 +473,8 @@ private:
             }
             throw b_.error(r.loc, path, found, schema.expected());
         }
+        if (*x > std::numeric_limits<int>::max() || *x < std::numeric_limits<int>::min())
+            throw b_.error(r.loc, path, r.scalar + " (too large)", schema.expected());
         const SchemaNode& s = schema.node();
         if (!inBounds(s, static_cast<double>(*x)) || (s.multiple > 0 && *x % s.multiple != 0))
             throw b_.error(r.loc, path, r.scalar, schema.expected());

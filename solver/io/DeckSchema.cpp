@@ -240,7 +240,7 @@ Schema makeDeckSchema() {
                      derived(
                          "case", text(), "the deck file's stem",
                          [](const DeckNode&, const std::filesystem::path& file) {
-                             return "'" + file.stem().string() + "'";
+                             return yamlQuote(file.stem().string());
                          },
                          "Case name."),
                      required("mesh", mesh.check(checkBoxIfBox), "Mesh: generated or read."),

@@ -67,6 +67,12 @@ std::string formatNumber(double v) {
     return std::string(buf, res.ptr);
 }
 
+std::string yamlQuote(const std::string& s) {
+    std::string out = "'";
+    for (char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
+    return out + "'";
+}
+
 namespace {
 
 std::string joinChoices(const std::vector<std::string>& items) {
@@ -289,6 +295,9 @@ Field withDefault(std::string name, Schema schema, std::string defaultYaml, std:
 }
 
 Field section(std::string name, Schema schema, std::string doc) {
+    const SchemaKind k = schema.kind();
+    if (k != SchemaKind::Map && k != SchemaKind::Dict && k != SchemaKind::List)
+        throw std::logic_error("schema: section '" + name + "' must be a map, dict or list");
     const bool list = schema.kind() == SchemaKind::List;
     return withDefault(std::move(name), std::move(schema), list ? "[]" : "{}", std::move(doc));
 }

@@ -146,6 +146,9 @@ Field optional(std::string name, Schema schema, std::string whenAbsent, std::str
 Field derived(std::string name, Schema schema, std::string defaultDoc, DeriveFn fn,
               std::string doc);
 
+/// `s` as a single-quoted YAML scalar, for DeriveFn results ("it's" → "'it''s'").
+std::string yamlQuote(const std::string& s);
+
 /// Shortest round-trip text of a number ("1e-06", "0.7", "1000").
 std::string formatNumber(double v);
 

@@ -416,3 +416,82 @@ TEST(DeckSchema, EveryDefaultSatisfiesItsSchema) {
     }
     EXPECT_EQ(Deck::parse(minimalDeck, "dir/inline.yaml").root()["case"].string(), "inline");
 }
+
+TEST(DeckSchema, ClosestMatchFindsTyposButNotUnrelatedWords) {
+    const std::vector<std::string> keys = {"density", "kinematic_viscosity", "gravity"};
+    EXPECT_EQ(closestMatch("densty", keys), "density");
+    EXPECT_EQ(closestMatch("Density", keys), "density");
+    EXPECT_EQ(closestMatch("kinematic_viscocity", keys), "kinematic_viscosity");
+    EXPECT_EQ(closestMatch("viscosity", keys), "kinematic_viscosity");
+    EXPECT_EQ(closestMatch("gravtiy", keys), "gravity"); // transposition
+    EXPECT_EQ(closestMatch("temperature", keys), "");
+    EXPECT_EQ(closestMatch("x", keys), "");
+}
+
+TEST(DeckSchema, MachineryWorksForAnyTable) {
+    // A later issue adds keys by adding lines like these to the table.
+    int checked = 0;
+    const Schema schema =
+        mapOf(
+            {
+                required("name", text(), "Name."),
+                withDefault("ratio", number().gt(0).le(1), "0.5", "Ratio."),
+                withDefault("blades", integer().ge(2).multipleOf(2), "4", "Blade count."),
+                withDefault("on", boolean(), "true", "Switch."),
+                withDefault("axis", vec3("m"), "[1, 0, 0]", "Axis."),
+                withDefault("pair", numberList(2, "s").ge(0), "[0, 1]", "Interval."),
+                withDefault("tags", listOf(text()), "[]", "Tags."),
+                section("gains", dictOf("controller", number()), "Gains."),
+                withDefault("motion",
+                            variantOf({{"fixed", "Fixed.", {}},
+                                       {"free",
+                                        "Free.",
+                                        {withDefault("mass", number("kg").gt(0), "1", "Mass.")}}}),
+                            "{type: fixed}", "Motion."),
+                optional("extra", mapOf({required("a", integer(), "A.")}), "none", "Extra."),
+                derived(
+                    "label", text(), "name + '!'",
+                    [](const DeckNode& s, const fs::path&) {
+                        return yamlQuote(s["name"].string() + "!");
+                    },
+                    "Label."),
+            })
+            .check([&](const DeckNode& root) {
+                ++checked;
+                if (root["blades"].integer() > 8)
+                    throw root["blades"].error("too many", "at most 8");
+            });
+    const Deck deck = Deck::parse("name: it's\nmotion: {type: free}\ngains: {roll: 2, yaw: 3}\n",
+                                  "custom.yaml", {"tags.0=a", "tags.1=b"}, schema);
+    const DeckNode r = deck.root();
+    EXPECT_EQ(checked, 1);
+    EXPECT_EQ(r["label"].string(), "it's!");
+    EXPECT_DOUBLE_EQ(r["ratio"].number(), 0.5);
+    EXPECT_EQ(r["blades"].integer(), 4);
+    EXPECT_TRUE(r["on"].flag());
+    EXPECT_EQ(r["pair"].numbers(), (std::vector<double>{0, 1}));
+    EXPECT_EQ(r["tags"].strings(), (std::vector<std::string>{"a", "b"})); // list created by --set
+    EXPECT_EQ(r["gains"].keys(), (std::vector<std::string>{"roll", "yaw"}));
+    EXPECT_DOUBLE_EQ(r["motion"]["mass"].number(), 1);
+    EXPECT_FALSE(r.has("extra"));
+    EXPECT_EQ(r.keys().front(), "name");
+    EXPECT_THROW(Deck::parse("name: a\nblades: 3\n", "c.yaml", {}, schema), DeckError);
+    EXPECT_THROW(Deck::parse("name: a\nblades: 10\n", "c.yaml", {}, schema), DeckError);
+    EXPECT_THROW(Deck::parse("name: a\nextra: {}\n", "c.yaml", {}, schema), DeckError);
+    EXPECT_THROW(Deck::parse("name: a\npair: [1, -1]\n", "c.yaml", {}, schema), DeckError);
+    EXPECT_THROW(Deck::parse("name: a\nblades: 99999999999\n", "c.yaml", {}, schema), DeckError);
+    // The check's error is located at the offending node.
+    try {
+        Deck::parse("name: a\nblades: 10\n", "c.yaml", {}, schema);
+    } catch (const DeckError& e) {
+        EXPECT_EQ(std::string(e.what()), "c.yaml:2:9: blades: found too many, expected at most 8");
+    }
+    // A default that breaks its own schema is a bug in the table, not a user error.
+    const Schema broken = mapOf({withDefault("x", number().gt(0), "-1", "X.")});
+    EXPECT_THROW(Deck::parse("{}", "b.yaml", {}, broken), std::logic_error);
+    EXPECT_THROW(section("v", variantOf({{"a", "A.", {}}}), "V."), std::logic_error);
+    const std::string md = referenceMarkdown(schema);
+    EXPECT_NE(md.find("| `gains.<controller>` | number |"), std::string::npos);
+    EXPECT_NE(md.find("### `motion` with `type: free`"), std::string::npos);
+    EXPECT_NE(md.find("| `label` | string |  | name + '!' |"), std::string::npos);
+}
