@@ -158,8 +158,6 @@ public:
         return r;
     }
 
-    const std::string& file() const { return file_; }
-
 private:
     std::string file_;
 };
@@ -274,8 +272,8 @@ std::string describeFound(const Raw& r) {
     switch (r.type) {
     case Raw::Type::Null:
         return "an empty value";
-    case Raw::Type::Scalar:
-        return "'" + r.scalar + "'";
+    case Raw::Type::Scalar: // long values are cut: the location says where the rest is
+        return "'" + (r.scalar.size() > 60 ? r.scalar.substr(0, 57) + "..." : r.scalar) + "'";
     case Raw::Type::Sequence:
         return r.items.empty() ? "an empty list"
                                : "a list of " + std::to_string(r.items.size()) +
@@ -437,8 +435,6 @@ public:
         }
         return v;
     }
-
-    const std::filesystem::path& file() const { return data_->file; }
 
 private:
     static std::string suggestion(const std::string& word, const std::vector<std::string>& all) {
@@ -649,7 +645,11 @@ Deck build(const YAML::Node& yaml, const std::filesystem::path& file,
 
 YAML::Node parseYaml(const std::string& text, const Builder& b) {
     try {
-        return YAML::Load(text);
+        const std::vector<YAML::Node> docs = YAML::LoadAll(text);
+        if (docs.size() > 1)
+            throw b.error(markLocation(docs[1].Mark()), "", "a second YAML document",
+                          "one deck per file (remove the '---' separator)");
+        return docs.empty() ? YAML::Node() : docs.front();
     } catch (const YAML::ParserException& e) {
         Location loc = markLocation(e.mark);
         throw b.error(loc, "", "a YAML syntax error (" + e.msg + ")", "valid YAML");

@@ -46,7 +46,8 @@ enum class Presence {
 };
 
 /// Computes a derived default as YAML text from the already validated sibling fields
-/// (`siblings` is the enclosing map) and the deck file (e.g. `case` = the file's stem).
+/// (`siblings` is the enclosing map, valid only during the call) and the deck file (e.g.
+/// `case` = the file's stem). Quote strings with yamlQuote.
 using DeriveFn =
     std::function<std::string(const DeckNode& siblings, const std::filesystem::path& deckFile)>;
 /// A semantic check on a validated node; throws DeckError (use DeckNode::error).

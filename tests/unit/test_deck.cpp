@@ -495,3 +495,13 @@ TEST(DeckSchema, MachineryWorksForAnyTable) {
     EXPECT_NE(md.find("### `motion` with `type: free`"), std::string::npos);
     EXPECT_NE(md.find("| `label` | string |  | name + '!' |"), std::string::npos);
 }
+
+TEST(DeckError, SecondYamlDocumentAndLongValues) {
+    const fs::path file = writeDeck("two-docs", minimalDeck + "---\nfluid: {density: 2}\n");
+    EXPECT_CONTAINS(loadError(file).what(), file.string() + ":12:1: found a second YAML document, "
+                                                            "expected one deck per file");
+    const fs::path l = writeDeck("long", replaced(minimalDeck, "1000", std::string(200, 'x')));
+    const std::string what = loadError(l).what();
+    EXPECT_CONTAINS(what, ":7:12: fluid.density: found '" + std::string(57, 'x') + "...'");
+    EXPECT_LT(what.size(), 250u);
+}
