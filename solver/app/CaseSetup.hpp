@@ -5,6 +5,7 @@
 // written, and reported as io::DeckError naming the deck line and key.
 
 #include "mesh/Mesh.hpp"
+#include "solver/flow/BoundaryConditions.hpp"
 #include "solver/flow/Forces.hpp"
 #include "solver/flow/IncompressibleFlow.hpp"
 #include "solver/io/Deck.hpp"

@@ -228,12 +228,21 @@ Schema makeDeckSchema() {
                 "Reference values of the coefficients."),
     });
 
+    const Schema line = mapOf({
+        required("name", text(), "File name: lines/<name>.csv."),
+        required("start", vec3("m"), "First point."),
+        required("end", vec3("m"), "Last point."),
+        withDefault("points", integer().ge(2), "101", "Number of evenly spaced points."),
+    });
+
     const Schema output = mapOf({
         withDefault("directory", text(), "results", "Results folder, relative to the deck."),
         withDefault("write_interval", integer().ge(0), "0",
                     "Steady: iterations between field writes (0 = final only)."),
         withDefault("surfaces", listOf(text()), "[]",
                     "Patches written as surfaces (empty = all wall patches)."),
+        section("lines", listOf(line),
+                "Line probes: U and p sampled at the end of the run to lines/<name>.csv."),
     });
 
     return mapOf({
