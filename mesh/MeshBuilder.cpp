@@ -49,7 +49,8 @@ Vec3 polygonNormal(const std::vector<Vec3>& pts, const std::vector<Label>& f, Ve
 }
 } // namespace
 
-Label MeshBuilder::addPolyhedron(const std::vector<std::vector<Label>>& faces) {
+Label MeshBuilder::addPolyhedron(const std::vector<std::vector<Label>>& faces,
+                                 bool orientFromGeometry) {
     const Label cell = nCells_++;
     Vec3 cc = Vec3::Zero();
     std::size_t n = 0;
@@ -62,7 +63,7 @@ Label MeshBuilder::addPolyhedron(const std::vector<std::vector<Label>>& faces) {
     for (auto f : faces) {
         Vec3 fc;
         const Vec3 nrm = polygonNormal(points_, f, fc);
-        if (nrm.dot(fc - cc) < 0) std::reverse(f.begin(), f.end());
+        if (orientFromGeometry && nrm.dot(fc - cc) < 0) std::reverse(f.begin(), f.end());
         cellFaceVerts_.push_back(std::move(f));
         faceCell_.push_back(cell);
     }

@@ -21,8 +21,11 @@ public:
     /// Vertex ordering as in Gmsh/VTK: hex 0-3 bottom, 4-7 top; prism 0-2 bottom, 3-5 top;
     /// pyramid 0-3 base, 4 apex. Orientation is fixed from geometry, so either winding works.
     Label addCell(CellShape shape, std::span<const Label> vertices);
-    /// A polyhedron given by its faces (any orientation).
-    Label addPolyhedron(const std::vector<std::vector<Label>>& faces);
+    /// A polyhedron given by its faces: in any orientation (fixed from the geometry about
+    /// the vertex average), or, with orientFromGeometry = false, each face already ordered
+    /// so its normal points out of the cell (as polyMesh stores them).
+    Label addPolyhedron(const std::vector<std::vector<Label>>& faces,
+                        bool orientFromGeometry = true);
 
     /// Declares a patch (order of declaration = order in the mesh).
     void addPatch(const std::string& name, PatchType type);

@@ -595,10 +595,14 @@ Mesh readFoamPolyMesh(const fs::path& dirIn, double scale) {
         faces.resize(static_cast<std::size_t>(n));
         for (Label i = 0; i < n; ++i) {
             const Label f = cellFaces[cellStart[c] + i];
-            faces[static_cast<std::size_t>(i)].assign(facePoints.begin() + faceOffsets[f],
-                                                      facePoints.begin() + faceOffsets[f + 1]);
+            auto& face = faces[static_cast<std::size_t>(i)];
+            face.assign(facePoints.begin() + faceOffsets[f],
+                        facePoints.begin() + faceOffsets[f + 1]);
+            // polyMesh faces point out of their owner: keep that orientation, so an
+            // inverted cell shows as a negative volume instead of being "repaired"
+            if (owner[f] != c) std::reverse(face.begin(), face.end());
         }
-        b.addPolyhedron(faces);
+        b.addPolyhedron(faces, /*orientFromGeometry=*/false);
     }
     for (const auto& p : foamPatches)
         for (Label f = p.startFace; f < p.startFace + p.nFaces; ++f)

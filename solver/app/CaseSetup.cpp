@@ -187,8 +187,8 @@ CaseSetup setupCase(const io::Deck& deck) {
             continue;
         }
         throw bnd.error("no condition for mesh patch '" + m.patches[p].name + "'",
-                        "an entry boundary." + m.patches[p].name + " (mesh patches: " +
-                            patchList(m) + ")");
+                        "an entry boundary." + m.patches[p].name +
+                            " (mesh patches: " + patchList(m) + ")");
     }
 
     // ---- forces
@@ -230,8 +230,8 @@ CaseSetup setupCase(const io::Deck& deck) {
         const DeckNode lines = out["lines"];
         for (std::size_t i = 0; i < lines.size(); ++i) {
             const DeckNode l = lines.at(i);
-            c.lines.push_back({l["name"].string(), l["start"].vec3(), l["end"].vec3(),
-                               l["points"].integer()});
+            c.lines.push_back(
+                {l["name"].string(), l["start"].vec3(), l["end"].vec3(), l["points"].integer()});
         }
     }
     return c;
@@ -250,12 +250,13 @@ std::unique_ptr<flow::IncompressibleFlow> makeFlow(const io::Deck& deck, const C
         fl->p.cells[i] = p0 / s.density - s.gravity.dot(m.C[i] - s.referencePoint);
     }
     if (init["field"].string() == "taylor_green") {
-        // u = A (-cos kx sin ky, sin kx cos ky), p = -A^2/4 (cos 2kx + cos 2ky) (Taylor & Green 1937)
+        // u = A (-cos kx sin ky, sin kx cos ky), p = -A^2/4 (cos 2kx + cos 2ky) (Taylor & Green
+        // 1937)
         const double k = init["wavenumber"].number(), A = init["amplitude"].number();
         for (core::Label i = 0; i < m.nCells; ++i) {
             const double x = m.C[i].x(), y = m.C[i].y();
-            fl->U.cells[i] = A * Vec3(-std::cos(k * x) * std::sin(k * y),
-                                      std::sin(k * x) * std::cos(k * y), 0);
+            fl->U.cells[i] =
+                A * Vec3(-std::cos(k * x) * std::sin(k * y), std::sin(k * x) * std::cos(k * y), 0);
             fl->p.cells[i] = -0.25 * A * A * (std::cos(2 * k * x) + std::cos(2 * k * y));
         }
     }

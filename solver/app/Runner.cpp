@@ -32,9 +32,12 @@ io::Json vec(const Vec3& v) {
 std::string formatDuration(double s) {
     if (!std::isfinite(s) || s < 0) return "--";
     char buf[32];
-    if (s < 60) std::snprintf(buf, sizeof buf, "%.0fs", s);
-    else if (s < 3600) std::snprintf(buf, sizeof buf, "%dm%02ds", int(s) / 60, int(s) % 60);
-    else std::snprintf(buf, sizeof buf, "%dh%02dm", int(s) / 3600, (int(s) / 60) % 60);
+    if (s < 60)
+        std::snprintf(buf, sizeof buf, "%.0fs", s);
+    else if (s < 3600)
+        std::snprintf(buf, sizeof buf, "%dm%02ds", int(s) / 60, int(s) % 60);
+    else
+        std::snprintf(buf, sizeof buf, "%dh%02dm", int(s) / 3600, (int(s) / 60) % 60);
     return buf;
 }
 
@@ -46,8 +49,8 @@ std::string firstBadCell(const flow::IncompressibleFlow& fl) {
         const bool badP = !std::isfinite(fl.p.cells[c]);
         if (badU || badP) {
             std::ostringstream s;
-            s << "field " << (badU ? "U" : "p") << " in cell " << c << " at (" << m.C[c].x()
-              << ", " << m.C[c].y() << ", " << m.C[c].z() << ")";
+            s << "field " << (badU ? "U" : "p") << " in cell " << c << " at (" << m.C[c].x() << ", "
+              << m.C[c].y() << ", " << m.C[c].z() << ")";
             return s.str();
         }
     }
@@ -60,16 +63,18 @@ public:
         : c_(c), fl_(fl), fields_(c.outputDirectory, "fields"),
           surfaces_(c.outputDirectory, "surfaces"), locator_(*c.mesh) {
         const std::vector<std::string> rc =
-            c.transient ? std::vector<std::string>{"step", "time", "Ux", "Uy", "Uz", "p",
-                                                   "continuity", "iterations_U", "iterations_p"}
-                        : std::vector<std::string>{"iteration", "Ux", "Uy", "Uz", "p",
-                                                   "continuity", "iterations_U", "iterations_p"};
+            c.transient
+                ? std::vector<std::string>{"step",       "time",         "Ux",
+                                           "Uy",         "Uz",           "p",
+                                           "continuity", "iterations_U", "iterations_p"}
+                : std::vector<std::string>{"iteration",  "Ux",           "Uy",          "Uz", "p",
+                                           "continuity", "iterations_U", "iterations_p"};
         residuals_ = std::make_unique<io::CsvWriter>(c.outputDirectory / "residuals.csv", rc);
         if (!c.forces.empty()) {
             std::vector<std::string> cols{c.transient ? "time" : "iteration"};
             for (const auto& g : c.forces)
-                for (const char* part : {"Fx", "Fy", "Fz", "Fpx", "Fpy", "Fpz", "Fvx", "Fvy",
-                                         "Fvz", "Mx", "My", "Mz", "Cx", "Cy", "Cz"})
+                for (const char* part : {"Fx", "Fy", "Fz", "Fpx", "Fpy", "Fpz", "Fvx", "Fvy", "Fvz",
+                                         "Mx", "My", "Mz", "Cx", "Cy", "Cz"})
                     cols.push_back(g.name + "_" + part);
             forces_ = std::make_unique<io::CsvWriter>(c.outputDirectory / "forces.csv", cols);
         }
@@ -80,8 +85,8 @@ public:
             residuals_->row({double(it), t, r.Ux, r.Uy, r.Uz, r.p, r.continuity,
                              double(r.iterationsU), double(r.iterationsP)});
         else
-            residuals_->row({double(it), r.Ux, r.Uy, r.Uz, r.p, r.continuity,
-                             double(r.iterationsU), double(r.iterationsP)});
+            residuals_->row({double(it), r.Ux, r.Uy, r.Uz, r.p, r.continuity, double(r.iterationsU),
+                             double(r.iterationsP)});
         if (forces_) {
             std::vector<double> row{c_.transient ? t : double(it)};
             for (const auto& g : c_.forces) {
@@ -96,7 +101,8 @@ public:
     void fields(double t, int index) {
         const auto ps = fl_.staticPressureCells();
         std::vector<double> prgh(fl_.p.cells.size());
-        for (std::size_t i = 0; i < prgh.size(); ++i) prgh[i] = fl_.settings().density * fl_.p.cells[i];
+        for (std::size_t i = 0; i < prgh.size(); ++i)
+            prgh[i] = fl_.settings().density * fl_.p.cells[i];
         fields_.writeCells(*c_.mesh, t, index,
                            {{"U", {}, fl_.U.cells}, {"p", ps, {}}, {"p_rgh", prgh, {}}});
         if (!c_.surfacePatches.empty()) {
@@ -195,10 +201,12 @@ RunResult runCase(const io::Deck& deck, CaseSetup& c, int threads, std::ostream&
             eta = it > 0 ? now / it * std::max(left, 0.0) : NAN;
             line << "iteration " << it << "/" << c.maxIterations;
         }
-        line << "  res U " << std::max({r.Ux, r.Uy, r.Uz}) << "  p " << r.p
-             << "  ETA " << formatDuration(eta);
-        if (tty) out << "\r" << line.str() << "   " << std::flush;
-        else out << line.str() << "\n" << std::flush;
+        line << "  res U " << std::max({r.Ux, r.Uy, r.Uz}) << "  p " << r.p << "  ETA "
+             << formatDuration(eta);
+        if (tty)
+            out << "\r" << line.str() << "   " << std::flush;
+        else
+            out << line.str() << "\n" << std::flush;
     };
 
     auto diverged = [&] {
@@ -231,7 +239,8 @@ RunResult runCase(const io::Deck& deck, CaseSetup& c, int threads, std::ostream&
         outputs.history(it, fl->time(), r);
         progress(false);
         if (c.transient) {
-            if (fl->time() >= nextWrite - 1e-9 * c.flow.dt && fl->time() < c.endTime - 1e-9 * c.flow.dt) {
+            if (fl->time() >= nextWrite - 1e-9 * c.flow.dt &&
+                fl->time() < c.endTime - 1e-9 * c.flow.dt) {
                 outputs.fields(fl->time(), ++written);
                 nextWrite += c.writeInterval;
             }

@@ -11,8 +11,8 @@
 namespace freerun::app {
 
 struct RunResult {
-    int exitCode = 0;     ///< 0 ok, 3 diverged, 4 interrupted
-    std::string status;   ///< converged | max_iterations | completed | diverged | interrupted
+    int exitCode = 0;   ///< 0 ok, 3 diverged, 4 interrupted
+    std::string status; ///< converged | max_iterations | completed | diverged | interrupted
 };
 
 /// Set by the signal handler; the loop finishes the iteration, writes results, exits 4.

@@ -77,8 +77,10 @@ Args parse(int argc, char** argv) {
             a.command = "--version";
             return a;
         }
-        if (s == "--set") a.overrides.push_back(value("--set"));
-        else if (s.rfind("--set=", 0) == 0) a.overrides.push_back(s.substr(6));
+        if (s == "--set")
+            a.overrides.push_back(value("--set"));
+        else if (s.rfind("--set=", 0) == 0)
+            a.overrides.push_back(s.substr(6));
         else if (s == "--threads") {
             const std::string t = value("--threads");
             char* end = nullptr;
@@ -86,16 +88,23 @@ Args parse(int argc, char** argv) {
             if (!end || *end || n < 1 || n > 4096)
                 throw UsageError("--threads: found '" + t + "', expected a whole number >= 1");
             a.threads = static_cast<int>(n);
-        } else if (s == "--openfoam") a.openfoamDir = value("--openfoam");
-        else if (!s.empty() && s[0] == '-') throw UsageError("unknown option '" + s + "'");
-        else if (a.command.empty()) a.command = s;
-        else if (a.deck.empty()) a.deck = s;
-        else throw UsageError("unexpected argument '" + s + "'");
+        } else if (s == "--openfoam")
+            a.openfoamDir = value("--openfoam");
+        else if (!s.empty() && s[0] == '-')
+            throw UsageError("unknown option '" + s + "'");
+        else if (a.command.empty())
+            a.command = s;
+        else if (a.deck.empty())
+            a.deck = s;
+        else
+            throw UsageError("unexpected argument '" + s + "'");
     }
     return a;
 }
 
-void onSignal(int) { freerun::app::interruptRequested = true; }
+void onSignal(int) {
+    freerun::app::interruptRequested = true;
+}
 
 int runCommand(const Args& a) {
     using namespace freerun;
@@ -107,8 +116,9 @@ int runCommand(const Args& a) {
         std::cout << mesh::formatQualityReport(q);
         const auto dir = deck.resolve(deck.root()["output"]["directory"].string());
         std::filesystem::create_directories(dir);
-        io::writeMeshVtu(*m, dir / "mesh.vtu",
-                         {{"nonOrthogonality", q.nonOrthogonality, {}}, {"skewness", q.skewness, {}}});
+        io::writeMeshVtu(
+            *m, dir / "mesh.vtu",
+            {{"nonOrthogonality", q.nonOrthogonality, {}}, {"skewness", q.skewness, {}}});
         std::cout << "wrote " << (dir / "mesh.vtu").string() << "\n";
         if (!a.openfoamDir.empty()) {
             mesh::writeFoamPolyMesh(*m, a.openfoamDir);

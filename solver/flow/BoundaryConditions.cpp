@@ -44,8 +44,10 @@ void zeroGradient(IncompressibleFlow& fl, std::size_t p, const BoundarySpec&) {
 }
 void fixedValue(IncompressibleFlow& fl, std::size_t p, const BoundarySpec& b) {
     fl.U.setPatch(p, BcKind::fixedValue, b.velocity);
-    if (b.pressure) fixPressure(fl, p, *b.pressure);
-    else fl.p.setPatch(p, BcKind::zeroGradient);
+    if (b.pressure)
+        fixPressure(fl, p, *b.pressure);
+    else
+        fl.p.setPatch(p, BcKind::zeroGradient);
 }
 void coupled(IncompressibleFlow&, std::size_t, const BoundarySpec&) {
     // cyclic faces are internal faces; empty faces are skipped by every operator
@@ -55,7 +57,10 @@ void coupled(IncompressibleFlow&, std::size_t, const BoundarySpec&) {
 
 const std::vector<BoundaryType>& boundaryTypes() {
     static const std::vector<BoundaryType> table{
-        {"wall", "no-slip wall; moving if `velocity` is non-zero; zero-gradient pressure", {}, wall},
+        {"wall",
+         "no-slip wall; moving if `velocity` is non-zero; zero-gradient pressure",
+         {},
+         wall},
         {"velocity_inlet", "fixed velocity; zero-gradient pressure", {}, velocityInlet},
         {"pressure_outlet",
          "fixed static pressure; zero-gradient velocity, inflow limited to the normal component",
@@ -64,9 +69,13 @@ const std::vector<BoundaryType>& boundaryTypes() {
         {"symmetry", "symmetry plane: no normal velocity, zero tangential stress", {}, symmetry},
         {"slip", "free-slip wall (same as symmetry)", {}, symmetry},
         {"zero_gradient", "zero normal gradient of velocity and pressure", {}, zeroGradient},
-        {"fixed_value", "fixed velocity, and fixed pressure where `pressure` is given", {}, fixedValue},
+        {"fixed_value",
+         "fixed velocity, and fixed pressure where `pressure` is given",
+         {},
+         fixedValue},
         {"cyclic", "periodic pair (the mesh patch must be cyclic)", {PatchType::cyclic}, coupled},
-        {"empty", "the non-solved direction of a 2D mesh (the mesh patch must be empty)",
+        {"empty",
+         "the non-solved direction of a 2D mesh (the mesh patch must be empty)",
          {PatchType::empty},
          coupled},
     };

@@ -11,9 +11,9 @@
 namespace freerun::flow {
 
 struct BoundarySpec {
-    std::string type;                     ///< deck name, e.g. "wall"
-    Vec3 velocity = Vec3::Zero();         ///< m/s
-    std::optional<double> pressure;       ///< Pa (static)
+    std::string type;               ///< deck name, e.g. "wall"
+    Vec3 velocity = Vec3::Zero();   ///< m/s
+    std::optional<double> pressure; ///< Pa (static)
 };
 
 struct BoundaryType {

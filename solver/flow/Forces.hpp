@@ -13,7 +13,7 @@ namespace freerun::flow {
 struct ForceGroup {
     std::string name;
     std::vector<std::size_t> patches;
-    Vec3 referencePoint = Vec3::Zero(); ///< m
+    Vec3 referencePoint = Vec3::Zero();     ///< m
     double area = 1, length = 1, speed = 1; ///< m^2, m, m/s
 };
 

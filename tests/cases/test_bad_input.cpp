@@ -1,0 +1,152 @@
+// Every user mistake: exit code 2, a message naming the problem (file, line, key, found vs
+// expected), and no output folder written.
+#include "CaseTestSupport.hpp"
+#include "mesh/generators/BoxMesh.hpp"
+#include "mesh/readers/FoamPolyMesh.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace freerun::testing;
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* kGood = R"(mesh:
+  type: box
+  min: [0, 0, 0]
+  max: [1, 1, 0.1]
+  cells: [4, 4, 1]
+  two_d: true
+  patches:
+    xmin: {name: walls, type: wall}
+    xmax: {name: walls, type: wall}
+    ymin: {name: walls, type: wall}
+    ymax: {name: lid, type: wall}
+    zmin: {name: sides, type: empty}
+    zmax: {name: sides, type: empty}
+fluid:
+  density: 1
+  kinematic_viscosity: 0.01
+solver:
+  max_iterations: 3
+boundary:
+  lid: {type: wall, velocity: [1, 0, 0]}
+  walls: {type: wall}
+)";
+
+std::string replace(std::string s, const std::string& a, const std::string& b) {
+    const auto at = s.find(a);
+    EXPECT_NE(at, std::string::npos) << a;
+    if (at != std::string::npos) s.replace(at, a.size(), b);
+    return s;
+}
+
+// Writes the deck, runs `freerun run`, expects exit 2, the given fragments, no results.
+void expectBadInput(const std::string& name, const std::string& deck,
+                    const std::vector<std::string>& fragments, const std::string& extra = "") {
+    const fs::path dir = scratch("bad_" + name);
+    const fs::path file = dir / "case.yaml";
+    writeFile(file, deck);
+    const auto r = runFreerun("run " + file.string() + " " + extra);
+    EXPECT_EQ(r.exitCode, 2) << r.output;
+    for (const auto& f : fragments)
+        EXPECT_NE(r.output.find(f), std::string::npos) << "missing '" << f << "' in:\n" << r.output;
+    EXPECT_FALSE(fs::exists(dir / "results")) << "output written for bad input";
+    EXPECT_EQ(r.output.find("terminate"), std::string::npos) << r.output;
+}
+
+} // namespace
+
+TEST(BadInput, GoodDeckRuns) {
+    const fs::path dir = scratch("bad_good");
+    writeFile(dir / "case.yaml", kGood);
+    const auto r = runFreerun("run " + (dir / "case.yaml").string());
+    EXPECT_EQ(r.exitCode, 0) << r.output;
+    const auto s = readJson(dir / "results" / "summary.json");
+    EXPECT_EQ(s.at("iterations").asNumber(), 3);
+    EXPECT_EQ(s.at("cells").asNumber(), 16);
+}
+
+TEST(BadInput, MissingDeck) {
+    const auto r = runFreerun("run /nonexistent/case.yaml");
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.output.find("/nonexistent/case.yaml"), std::string::npos) << r.output;
+}
+
+TEST(BadInput, YamlSyntaxError) {
+    expectBadInput("yaml", replace(kGood, "  density: 1\n", "  density: [1\n"), {"case.yaml:"});
+}
+
+TEST(BadInput, UnknownKeySuggests) {
+    expectBadInput(
+        "unknown", replace(kGood, "kinematic_viscosity", "kinematic_viscocity"),
+        {"case.yaml:16", "fluid.kinematic_viscocity", "did you mean 'kinematic_viscosity'"});
+}
+
+TEST(BadInput, WrongType) {
+    expectBadInput("type", replace(kGood, "density: 1", "density: water"),
+                   {"case.yaml:15", "fluid.density", "water", "number"});
+}
+
+TEST(BadInput, NegativeViscosity) {
+    expectBadInput("nu", replace(kGood, "kinematic_viscosity: 0.01", "kinematic_viscosity: -1"),
+                   {"case.yaml:16", "fluid.kinematic_viscosity", "-1", "> 0"});
+}
+
+TEST(BadInput, ZeroTimeStep) {
+    const std::string deck = replace(kGood, "  max_iterations: 3\n",
+                                     "  algorithm: pimple\ntime:\n  step: 0\n  end: 1\n");
+    expectBadInput("dt", deck, {"time.step", "found 0", "> 0"});
+}
+
+TEST(BadInput, BoundaryForMissingPatch) {
+    expectBadInput(
+        "nopatch",
+        replace(kGood, "  walls: {type: wall}\n", "  walls: {type: wall}\n  inlet: {type: wall}\n"),
+        {"case.yaml:22", "boundary.inlet", "patch 'inlet'", "lid", "walls"});
+}
+
+TEST(BadInput, PatchWithoutBoundary) {
+    expectBadInput("nobc", replace(kGood, "  walls: {type: wall}\n", ""),
+                   {"case.yaml:19", "no condition for mesh patch 'walls'", "boundary.walls"});
+}
+
+TEST(BadInput, BadOverride) {
+    expectBadInput("override", kGood, {"--set fluid.density=abc", "number"},
+                   "--set fluid.density=abc");
+}
+
+TEST(BadInput, UnknownOption) {
+    const auto r = runFreerun("run x.yaml --frobnicate");
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.output.find("--frobnicate"), std::string::npos) << r.output;
+}
+
+TEST(BadInput, InvertedCells) {
+    // a polyMesh whose point (1,1,1) of a 2x2x2 box is pulled to x = -3: the cells on the
+    // x < 1 side turn inside out
+    const fs::path dir = scratch("bad_inverted");
+    freerun::mesh::BoxSpec s;
+    s.max = freerun::mesh::Vec3(2, 2, 2);
+    s.cells = {2, 2, 2};
+    freerun::mesh::Mesh m = freerun::mesh::makeBox(s);
+    for (auto& p : m.points)
+        if ((p - freerun::mesh::Vec3(1, 1, 1)).norm() < 1e-12) p.x() = -3;
+    freerun::mesh::writeFoamPolyMesh(m, dir / "foam");
+    std::string deck = R"(mesh: {type: openfoam, path: foam}
+fluid: {density: 1, kinematic_viscosity: 0.01}
+boundary:
+  xmin: {type: wall}
+  xmax: {type: wall}
+  ymin: {type: wall}
+  ymax: {type: wall}
+  zmin: {type: wall}
+  zmax: {type: wall}
+)";
+    writeFile(dir / "case.yaml", deck);
+    const auto r = runFreerun("run " + (dir / "case.yaml").string());
+    EXPECT_EQ(r.exitCode, 2) << r.output;
+    EXPECT_NE(r.output.find("case.yaml:1"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("volume"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(dir / "results"));
+}
