@@ -51,8 +51,10 @@ void runCavity(int re, double tolerance) {
         return 0.0;
     };
     double eu = 0, ev = 0;
-    for (auto [c, val] : ghia(re, "u_vertical")) eu = std::max(eu, std::abs(at(u, "y", "Ux", c) - val));
-    for (auto [c, val] : ghia(re, "v_horizontal")) ev = std::max(ev, std::abs(at(v, "x", "Uy", c) - val));
+    for (auto [c, val] : ghia(re, "u_vertical"))
+        eu = std::max(eu, std::abs(at(u, "y", "Ux", c) - val));
+    for (auto [c, val] : ghia(re, "v_horizontal"))
+        ev = std::max(ev, std::abs(at(v, "x", "Uy", c) - val));
     std::printf("Re %d: max |u - u_Ghia| = %.4f on x = 0.5, max |v - v_Ghia| = %.4f on y = 0.5\n",
                 re, eu, ev);
     EXPECT_LE(eu, tolerance);
@@ -62,5 +64,9 @@ void runCavity(int re, double tolerance) {
 } // namespace
 
 // Tolerances from the issue: 0.01 (Re 100) and 0.02 (Re 1000), lid speed 1.
-TEST(Cavity, Re100MatchesGhia) { runCavity(100, 0.01); }
-TEST(Cavity, Re1000MatchesGhia) { runCavity(1000, 0.02); }
+TEST(Cavity, Re100MatchesGhia) {
+    runCavity(100, 0.01);
+}
+TEST(Cavity, Re1000MatchesGhia) {
+    runCavity(1000, 0.02);
+}
