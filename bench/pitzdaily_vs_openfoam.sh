@@ -1,0 +1,88 @@
+#!/usr/bin/env bash
+# Benchmark: freerun SIMPLEC vs OpenFOAM v1912 simpleFoam (laminar, consistent SIMPLE) on
+# OpenFOAM's pitzDaily polyMesh, same convection order (linear upwind), same relaxation
+# and the same residual target (initial residuals of U and p below 1e-5). Both are timed
+# in this one run on this machine; peak memory from /usr/bin/time. The table replaces the
+# pitzDaily section of docs/performance.md.
+#   usage: bash bench/pitzdaily_vs_openfoam.sh [build-dir]
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+root="$(dirname "$here")"
+build="${1:-$root/build/release}"
+work="$(mktemp -d /tmp/freerun-bench-pitzDaily.XXXX)"
+tutorial=/usr/share/doc/openfoam-examples/examples/incompressible/simpleFoam/pitzDaily
+export WM_PROJECT_DIR=/usr/share/openfoam
+[ -d "$tutorial" ] || { echo "bench: $tutorial missing (apt-get install openfoam-examples)"; exit 2; }
+
+# --- OpenFOAM case: the tutorial switched to laminar with nu = 1e-3
+cp -r "$tutorial" "$work/of"
+cd "$work/of"
+sed -i 's/^simulationType.*/simulationType laminar;/' constant/turbulenceProperties
+sed -i 's/^nu .*/nu              [0 2 -1 0 0 0 0] 1e-03;/' constant/transportProperties
+grep -q "^nu" constant/transportProperties || echo "nu [0 2 -1 0 0 0 0] 1e-03;" >> constant/transportProperties
+sed -i '/^functions/,$d' system/controlDict  # no streamlines: k does not exist in a laminar run
+sed -i 's/^endTime .*/endTime         5000;/; s/^writeInterval .*/writeInterval   5000;/' system/controlDict
+cat > system/fvSchemes <<'FV'
+FoamFile { version 2.0; format ascii; class dictionary; object fvSchemes; }
+ddtSchemes { default steadyState; }
+gradSchemes { default Gauss linear; }
+divSchemes { default none; div(phi,U) bounded Gauss linearUpwind grad(U);
+             div((nuEff*dev2(T(grad(U))))) Gauss linear; }
+laplacianSchemes { default Gauss linear corrected; }
+interpolationSchemes { default linear; }
+snGradSchemes { default corrected; }
+FV
+sed -i 's/p               1e-2;/p               1e-5;/; s/U               1e-3;/U               1e-5;/' system/fvSolution
+blockMesh > log.blockMesh 2>&1
+/usr/bin/time -v simpleFoam > log.simpleFoam 2> time.simpleFoam
+of_iters=$(grep -c "^Time = " log.simpleFoam)
+of_time=$(grep "Elapsed (wall clock)" time.simpleFoam | awk '{print $NF}')
+of_mem=$(grep "Maximum resident set size" time.simpleFoam | awk '{print $NF}')
+of_cells=$(grep -m1 "cells:" log.blockMesh | awk '{print $2}' || true)
+
+# --- freerun on the same polyMesh
+cd "$work"
+cp "$here/pitzDaily-laminar.yaml" "$work/case.yaml"
+/usr/bin/time -v "$build/freerun" run case.yaml --threads 1 --set mesh.path="$work/of" \
+  --set output.directory="$work/fr" > log.freerun 2> time.freerun
+fr_iters=$(/usr/bin/python3 -c "import json;print(json.load(open('$work/fr/summary.json'))['iterations'])")
+fr_status=$(/usr/bin/python3 -c "import json;print(json.load(open('$work/fr/summary.json'))['status'])")
+fr_time=$(grep "Elapsed (wall clock)" time.freerun | awk '{print $NF}')
+fr_mem=$(grep "Maximum resident set size" time.freerun | awk '{print $NF}')
+
+secs() { echo "$1" | awk -F: '{ if (NF==3) print $1*3600+$2*60+$3; else if (NF==2) print $1*60+$2; else print $1 }'; }
+of_s=$(secs "$of_time"); fr_s=$(secs "$fr_time")
+table=$(/usr/bin/python3 - "$of_iters" "$of_s" "$of_mem" "$fr_iters" "$fr_s" "$fr_mem" "$fr_status" <<'PY'
+import sys
+oi, os_, om, fi, fs, fm, st = sys.argv[1:]
+oi, fi = int(oi), int(fi); os_, fs = float(os_), float(fs); om, fm = int(om), int(fm)
+cells = 12225
+print("| | OpenFOAM v1912 simpleFoam | freerun | freerun / OpenFOAM |")
+print("|---|---|---|---|")
+print(f"| iterations to 1e-5 | {oi} | {fi} ({st}) | {fi/oi:.2f} |")
+print(f"| time to converge (s) | {os_:.2f} | {fs:.2f} | {fs/os_:.2f} |")
+print(f"| time per iteration (ms) | {1000*os_/oi:.2f} | {1000*fs/fi:.2f} | {(fs/fi)/(os_/oi):.2f} |")
+print(f"| peak memory (MB) | {om/1024:.1f} | {fm/1024:.1f} | {fm/om:.2f} |")
+print(f"| peak memory per cell (kB) | {om/cells:.2f} | {fm/cells:.2f} | |")
+PY
+)
+echo "$table"
+doc="$root/docs/performance.md"
+[ -f "$doc" ] || printf '# Performance\n\n' > "$doc"
+/usr/bin/python3 - "$doc" "$table" "$(date -u +%Y-%m-%d)" "$(nproc)" <<'PY'
+import sys, re
+doc, table, day, cores = sys.argv[1:]
+text = open(doc).read()
+section = (f"<!-- bench:pitzDaily-laminar begin -->\n"
+           f"Measured {day} by `bench/pitzdaily_vs_openfoam.sh` on this {cores}-core machine, one core "
+           f"each, serial. Laminar pitzDaily (12225 cells, OpenFOAM's blockMesh), linear-upwind "
+           f"convection, SIMPLEC/consistent SIMPLE with U relaxation 0.9, both stopped when the "
+           f"initial residuals of U and p fall below 1e-5. OpenFOAM uses the tutorial's GAMG for p "
+           f"(relTol 0.1) and symGaussSeidel for U; freerun uses DIC-PCG for p (relTol 0.01) and "
+           f"DILU-BiCGStab for U. Peak memory is the whole process (maximum resident set size).\n\n"
+           f"{table}\n<!-- bench:pitzDaily-laminar end -->")
+pat = re.compile(r"<!-- bench:pitzDaily-laminar begin -->.*?<!-- bench:pitzDaily-laminar end -->", re.S)
+text = pat.sub(section, text) if pat.search(text) else text.rstrip() + "\n\n## Laminar pitzDaily: freerun vs simpleFoam\n\n" + section + "\n"
+open(doc, "w").write(text)
+PY
+echo "bench: wrote $doc (work files in $work)"
