@@ -23,6 +23,14 @@ using Clock = std::chrono::steady_clock;
 using mesh::Vec3;
 namespace fs = std::filesystem;
 
+// Kinetic energy per unit density, 1/2 integral |U|^2 dV (m^5/s^2).
+double kineticEnergy(const flow::IncompressibleFlow& fl) {
+    double e = 0;
+    const auto& m = fl.mesh();
+    for (core::Label c = 0; c < m.nCells; ++c) e += 0.5 * fl.U.cells[c].squaredNorm() * m.V[c];
+    return e;
+}
+
 io::Json vec(const Vec3& v) {
     io::Json a = io::Json::array();
     for (int i = 0; i < 3; ++i) a.push_back(v[i]);
@@ -170,6 +178,7 @@ RunResult runCase(const io::Deck& deck, CaseSetup& c, int threads, std::ostream&
     auto fl = makeFlow(deck, c);
     fs::create_directories(c.outputDirectory);
     Outputs outputs(c, *fl);
+    const double energy0 = kineticEnergy(*fl);
 
     RunResult result;
     flow::Residuals r;
@@ -183,6 +192,7 @@ RunResult runCase(const io::Deck& deck, CaseSetup& c, int threads, std::ostream&
     auto progress = [&](bool force) {
         const double now = elapsed();
         if (!force && now - lastPrint < (tty ? 0.2 : 5.0)) return;
+        const bool finished = force;
         lastPrint = now;
         std::ostringstream line;
         line << std::scientific << std::setprecision(2);
@@ -201,6 +211,7 @@ RunResult runCase(const io::Deck& deck, CaseSetup& c, int threads, std::ostream&
             eta = it > 0 ? now / it * std::max(left, 0.0) : NAN;
             line << "iteration " << it << "/" << c.maxIterations;
         }
+        if (finished) eta = 0;
         line << "  res U " << std::max({r.Ux, r.Uy, r.Uz}) << "  p " << r.p << "  ETA "
              << formatDuration(eta);
         if (tty)
@@ -288,6 +299,11 @@ RunResult runCase(const io::Deck& deck, CaseSetup& c, int threads, std::ostream&
     res["p"] = r.p;
     res["continuity"] = r.continuity;
     s["residuals"] = res;
+    io::Json integrals = io::Json::object();
+    integrals["kinetic_energy_initial"] = energy0;
+    integrals["kinetic_energy"] = kineticEnergy(*fl);
+    integrals["volume"] = c.mesh->totalVolume();
+    s["volume_integrals"] = integrals;
     s["forces"] = outputs.forcesJson();
     s["bodies"] = io::Json::array();
     if (!where.empty()) s["diverged_at"] = where;
