@@ -8,6 +8,20 @@ namespace freerun::flow {
 
 using namespace core;
 
+namespace {
+// Linear weights interpolate to x_w = C_owner + (1 - w) d on the line between the centres,
+// not to the face centre; on skewed faces that is a first-order error in the face flux,
+// which continuity turns into a grid-scale pressure error that does not converge. The
+// correction (grad_f . (Cf - x_w)) . Sf restores second order (it vanishes on orthogonal,
+// unskewed meshes).
+double skewCorrection(const Mesh& m, const std::vector<Eigen::Matrix3d>& g, Label f) {
+    const double w = m.weight[f];
+    const Vec3 s = m.Cf[f] - (m.C[m.owner[f]] + (1 - w) * m.delta[f]);
+    const Eigen::Matrix3d gf = w * g[m.owner[f]] + (1 - w) * g[m.neighbour[f]];
+    return dotGrad(s, gf).dot(m.Sf[f]);
+}
+} // namespace
+
 Algorithm algorithmFromString(const std::string& s) {
     if (s == "simple") return Algorithm::simple;
     if (s == "simplec") return Algorithm::simplec;
@@ -47,7 +61,7 @@ void IncompressibleFlow::updateBackflowValues() {
 void IncompressibleFlow::initialise() {
     updateBackflowValues();
     U.correctBoundary(&phi);
-    p.correctBoundary();
+    correctPressureBoundary();
     phi = fvc::flux(U);
     Uold_ = UoldOld_ = U.cells;
     phiOld_ = phiOldOld_ = phi;
@@ -62,6 +76,32 @@ std::vector<double> IncompressibleFlow::staticPressureCells() const {
 
 double IncompressibleFlow::staticPressureFace(Label f) const {
     return s_.density * (p.bface(f) + s_.gravity.dot(mesh_.Cf[f] - s_.referencePoint));
+}
+
+void IncompressibleFlow::correctPressureBoundary() {
+    p.correctBoundary();
+    if (gradP_.empty()) return;
+    // Where the velocity is given (walls, inlets) the pressure has no condition of its own:
+    // its normal gradient follows from the normal momentum balance, not zero. The pressure
+    // equation needs no boundary value there (the flux is fixed), but the cell gradients do:
+    // a zero-gradient value makes them wrong by O(1) in the boundary cells and the pressure
+    // first order there. Extrapolate linearly with the latest gradient instead (lagged; at
+    // convergence the gradient is that of the interior points alone).
+    const Mesh& m = mesh_;
+    for (std::size_t pi = 0; pi < m.patches.size(); ++pi) {
+        if (p.patches[pi].kind != BcKind::zeroGradient || U.patches[pi].kind != BcKind::fixedValue)
+            continue;
+        const auto& patch = m.patches[pi];
+        for (Label f = patch.start; f < patch.start + patch.size; ++f) {
+            const Label o = m.owner[f];
+            p.bface(f) = p.cells[o] + gradP_[o].dot(m.delta[f]);
+        }
+    }
+}
+
+std::vector<Vec3> IncompressibleFlow::pressureGradient() {
+    gradP_ = grad_(p);
+    return gradP_;
 }
 
 Residuals IncompressibleFlow::iterate() {
@@ -115,7 +155,7 @@ Residuals IncompressibleFlow::outerIteration(bool transient, bool firstStep, dou
     }
     if (alphaU < 1.0) UEqn.relax(alphaU, U.cells);
 
-    auto gradP = grad_(p);
+    auto gradP = pressureGradient();
     {
         FvMatrix<Vec3> full = UEqn;
         for (Label c = 0; c < nc; ++c) full.source[c] -= m.V[c] * gradP[c];
@@ -167,6 +207,10 @@ Residuals IncompressibleFlow::outerIteration(bool transient, bool firstStep, dou
         const std::vector<double>& rA = simplec ? rAtU : rAU;
 
         std::vector<double> phiHbyA = fvc::flux(HbyA);
+        {
+            const auto gradHbyA = grad_(HbyA);
+            for (Label f = 0; f < ni; ++f) phiHbyA[f] += skewCorrection(m, gradHbyA, f);
+        }
         // Rhie-Chow consistency: relaxation (Majumdar 1988) and time-step (ddt) corrections,
         // so the converged flux depends on neither the relaxation factor nor the time step.
         auto faceValues = [&](const std::vector<double>& cellValues) {
@@ -182,7 +226,8 @@ Residuals IncompressibleFlow::outerIteration(bool transient, bool firstStep, dou
         };
         if (alphaU < 1.0) {
             for (Label f = 0; f < ni; ++f)
-                phiHbyA[f] += (1 - alphaU) * (phiPrev[f] - interpolatedFlux(Uprev, f));
+                phiHbyA[f] += (1 - alphaU) * (phiPrev[f] - interpolatedFlux(Uprev, f) -
+                                              skewCorrection(m, gradU, f));
         }
         if (transient) {
             const double c1 = bdf2 ? 2.0 : 1.0, c2 = bdf2 ? -0.5 : 0.0;
@@ -217,12 +262,12 @@ Residuals IncompressibleFlow::outerIteration(bool transient, bool firstStep, dou
             const SolverStats st = solve(Ap, p.cells, b, s_.linearP);
             if (corr == 0 && nonOrth == 0) res.p = st.initialResidual;
             res.iterationsP += st.iterations;
-            p.correctBoundary();
+            correctPressureBoundary();
             if (nonOrth == s_.nonOrthCorrectors) {
                 const auto flux = laplacianFlux(rAf, p, gp);
                 for (Label f = 0; f < nf; ++f) phi[f] = phiHbyA[f] - flux[f];
             }
-            if (nonOrth < s_.nonOrthCorrectors) gradP = grad_(p);
+            if (nonOrth < s_.nonOrthCorrectors) gradP = pressureGradient();
         }
         // continuity error after the pressure solve
         {
@@ -236,9 +281,9 @@ Residuals IncompressibleFlow::outerIteration(bool transient, bool firstStep, dou
         // the velocity correction
         if (alphaP < 1.0) {
             for (Label c = 0; c < nc; ++c) p.cells[c] = pPrev[c] + alphaP * (p.cells[c] - pPrev[c]);
-            p.correctBoundary();
+            correctPressureBoundary();
         }
-        gradP = grad_(p);
+        gradP = pressureGradient();
         for (Label c = 0; c < nc; ++c) U.cells[c] = HbyA.cells[c] - rA[c] * gradP[c];
         if (emptyDir_.squaredNorm() > 0)
             for (auto& u : U.cells) u -= emptyDir_ * emptyDir_.dot(u);

@@ -95,6 +95,10 @@ private:
 
     Residuals outerIteration(bool transient, bool firstStep, double alphaU, double alphaP);
     void updateBackflowValues();
+    std::vector<Vec3> gradP_; ///< latest pressure gradient (boundary extrapolation)
+    /// Boundary values of p: its conditions, and linear extrapolation where U is fixed.
+    void correctPressureBoundary();
+    std::vector<Vec3> pressureGradient();
 };
 
 } // namespace freerun::flow
