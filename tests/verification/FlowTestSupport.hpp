@@ -1,0 +1,86 @@
+#pragma once
+// Shared pieces of the flow verification tests: 2D boxes, volume-weighted norms, observed
+// orders and a steady driver with a residual target.
+
+#include "mesh/generators/BoxMesh.hpp"
+#include "solver/flow/IncompressibleFlow.hpp"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <vector>
+
+namespace freerun::test {
+
+using mesh::Label;
+using mesh::PatchType;
+using mesh::Vec3;
+
+/// A one-cell-thick box in the x-y plane; zmin/zmax are one `empty` patch "frontAndBack".
+inline mesh::Mesh makeBox2D(int nx, int ny, const Vec3& lo, const Vec3& hi,
+                            std::array<PatchType, 4> sides, double perturbation = 0.0,
+                            unsigned seed = 12345) {
+    mesh::BoxSpec spec;
+    spec.min = lo;
+    spec.max = hi;
+    spec.cells = {nx, ny, 1};
+    spec.twoD = true;
+    spec.patchNames = {"xmin", "xmax", "ymin", "ymax", "frontAndBack", "frontAndBack"};
+    spec.patchTypes = {sides[0], sides[1], sides[2], sides[3], PatchType::empty, PatchType::empty};
+    spec.perturbation = perturbation;
+    spec.seed = seed;
+    return mesh::makeBox(spec);
+}
+
+/// sqrt( sum V |e|^2 / sum V ) of a per-cell error.
+inline double l2Norm(const mesh::Mesh& m, const std::function<double(Label)>& errSq) {
+    double s = 0, v = 0;
+    for (Label c = 0; c < m.nCells; ++c) {
+        s += m.V[c] * errSq(c);
+        v += m.V[c];
+    }
+    return std::sqrt(s / v);
+}
+
+/// Volume-weighted mean of a per-cell quantity.
+inline double volumeMean(const mesh::Mesh& m, const std::function<double(Label)>& q) {
+    double s = 0, v = 0;
+    for (Label c = 0; c < m.nCells; ++c) {
+        s += m.V[c] * q(c);
+        v += m.V[c];
+    }
+    return s / v;
+}
+
+/// Observed order from errors on two meshes (or steps) refined by `ratio`.
+inline double observedOrder(double eCoarse, double eFine, double ratio = 2.0) {
+    return std::log(eCoarse / eFine) / std::log(ratio);
+}
+
+struct SteadyResult {
+    int iterations = 0;
+    flow::Residuals residuals;
+    double seconds = 0;
+};
+
+/// SIMPLE/SIMPLEC iterations until every initial residual is below `tol` (or maxIter).
+inline SteadyResult runSteady(flow::IncompressibleFlow& solver, double tol, int maxIter) {
+    const auto t0 = std::chrono::steady_clock::now();
+    SteadyResult r;
+    for (r.iterations = 1; r.iterations <= maxIter; ++r.iterations) {
+        r.residuals = solver.iterate();
+        if (r.residuals.max() < tol) break;
+        if (!std::isfinite(r.residuals.max())) break;
+    }
+    r.iterations = std::min(r.iterations, maxIter);
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return r;
+}
+
+inline double secondsSince(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+} // namespace freerun::test
