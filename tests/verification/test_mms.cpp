@@ -116,7 +116,7 @@ MmsError solveMms(int n, double perturbation) {
 }
 
 void checkFamily(const char* family, double perturbation) {
-    const int sizes[3] = {16, 32, 64};
+    const int sizes[3] = {24, 48, 96};
     MmsError e[3];
     for (int i = 0; i < 3; ++i) {
         e[i] = solveMms(sizes[i], perturbation);
