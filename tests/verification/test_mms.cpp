@@ -9,9 +9,11 @@
 // Kinematic source S = (u.grad)u - nu lap(u) + grad(p), evaluated at cell centres.
 // Re = U L / nu = 1 * 1 / 0.02 = 50.
 //
-// Observed order is measured in the volume-weighted L2 norm from three nested meshes of
-// uniform and of randomly perturbed (20% of the spacing) hexahedra. Second-order schemes
-// must give >= 1.8 for velocity and >= 1.5 for pressure on both refinement pairs (the
+// Observed order is measured in the volume-weighted L2 norm on 24^2, 48^2 and 96^2 cells of
+// uniform and of randomly perturbed (interior points moved by up to 20% of the spacing)
+// hexahedra; 16^2 is still pre-asymptotic (velocity orders above 3). The perturbed meshes
+// are drawn afresh at each size (not nested), so their orders scatter a little more. Second-order
+// schemes must give >= 1.8 for velocity and >= 1.5 for pressure on both refinement pairs (the
 // pressure converges a little below 2: near the boundary its gradient is reconstructed
 // one-sidedly). The pressure has no boundary condition of its own (zero gradient, level
 // pinned in one cell), so it is compared as p - mean(p).
