@@ -230,14 +230,33 @@ RunResult runCase(const io::Deck& deck, CaseSetup& c, int threads, std::ostream&
     const int maxIt = c.transient ? std::numeric_limits<int>::max() : c.maxIterations;
     double nextWrite = c.writeInterval;
     for (it = 1; it <= maxIt; ++it) {
+        std::string solverFailure;
         try {
             r = c.transient ? fl->step() : fl->iterate();
-        } catch (const core::SolverError&) {
+        } catch (const core::SolverError& e) {
             r.Ux = NAN;
+            std::ostringstream s;
+            s << e.what();
+            if (e.row() >= 0 && e.row() < c.mesh->nCells) {
+                const Vec3& x = c.mesh->C[e.row()];
+                s << " in cell " << e.row() << " at (" << x.x() << ", " << x.y() << ", " << x.z()
+                  << ")";
+            }
+            solverFailure = s.str();
         }
         if (firstMax < 0) firstMax = r.max();
         if (diverged()) {
-            where = firstBadCell(*fl);
+            where = solverFailure.empty() ? firstBadCell(*fl) : solverFailure;
+            // where it started: the fastest cell of the last good state
+            std::size_t worst = 0;
+            for (std::size_t i = 0; i < goodU.size(); ++i)
+                if (goodU[i].squaredNorm() > goodU[worst].squaredNorm()) worst = i;
+            std::ostringstream s;
+            const Vec3& x = c.mesh->C[static_cast<core::Label>(worst)];
+            s << "; the last good state has its largest |U| = " << goodU[worst].norm()
+              << " m/s in cell " << worst << " at (" << x.x() << ", " << x.y() << ", " << x.z()
+              << ")";
+            where += s.str();
             fl->U.cells = goodU;
             fl->p.cells = goodP;
             fl->U.correctBoundary(&fl->phi);

@@ -25,7 +25,9 @@ public:
                 rD_[m.neighbour[f]] -= A.upper[f] * A.lower[f] / rD_[m.owner[f]];
         }
         for (auto& d : rD_) {
-            if (d == 0) throw SolverError("linear solver: zero diagonal in the preconditioner");
+            if (d == 0)
+                throw SolverError("linear solver: zero diagonal in the preconditioner",
+                                  static_cast<Label>(&d - rD_.data()));
             d = 1.0 / d;
         }
     }
@@ -177,8 +179,9 @@ SolverStats solve(const LduMatrix& A, std::vector<double>& x, const std::vector<
     }
     if (st.iterations > s.maxIterations) st.iterations = s.maxIterations;
     st.converged = done(st.finalResidual);
-    for (double v : x)
-        if (!std::isfinite(v)) throw SolverError("linear solver produced a non-finite value");
+    for (std::size_t c = 0; c < n; ++c)
+        if (!std::isfinite(x[c]))
+            throw SolverError("linear solver produced a non-finite value", static_cast<Label>(c));
     return st;
 }
 

@@ -36,7 +36,13 @@ double residualNorm(const LduMatrix& A, const std::vector<double>& x, const std:
 
 class SolverError : public std::runtime_error {
 public:
-    using std::runtime_error::runtime_error;
+    explicit SolverError(const std::string& what, Label row = -1)
+        : std::runtime_error(what), row_(row) {}
+    /// The first row (cell) where the failure showed, -1 if not tied to one.
+    Label row() const { return row_; }
+
+private:
+    Label row_;
 };
 
 } // namespace freerun::core

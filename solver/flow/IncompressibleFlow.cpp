@@ -170,7 +170,13 @@ Residuals IncompressibleFlow::outerIteration(bool transient, bool firstStep, dou
                 x[c] = U.cells[c][k];
                 b[c] = full.source[c][k];
             }
-            const SolverStats st = solve(A, x, b, s_.linearU);
+            SolverStats st;
+            try {
+                st = solve(A, x, b, s_.linearU);
+            } catch (const SolverError& e) {
+                throw SolverError(std::string("momentum equation U") + "xyz"[k] + ": " + e.what(),
+                                  e.row());
+            }
             *resPtr[k] = st.initialResidual;
             res.iterationsU = std::max(res.iterationsU, st.iterations);
             for (Label c = 0; c < nc; ++c) U.cells[c][k] = x[c];
@@ -259,7 +265,12 @@ Residuals IncompressibleFlow::outerIteration(bool transient, bool firstStep, dou
                 b[0] += Ap.diag[0] * p.cells[0];
                 Ap.diag[0] += Ap.diag[0];
             }
-            const SolverStats st = solve(Ap, p.cells, b, s_.linearP);
+            SolverStats st;
+            try {
+                st = solve(Ap, p.cells, b, s_.linearP);
+            } catch (const SolverError& e) {
+                throw SolverError(std::string("pressure equation: ") + e.what(), e.row());
+            }
             if (corr == 0 && nonOrth == 0) res.p = st.initialResidual;
             res.iterationsP += st.iterations;
             correctPressureBoundary();

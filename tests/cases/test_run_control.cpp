@@ -1,0 +1,65 @@
+// Exit codes of runs that do not end normally (DESIGN.md): 3 for divergence with the last
+// good state written and the place reported, 4 for SIGTERM/SIGINT with results written.
+#include "CaseTestSupport.hpp"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <thread>
+#include <unistd.h>
+
+using namespace freerun::testing;
+namespace fs = std::filesystem;
+
+TEST(RunControl, DivergenceExitsWith3AndWritesLastGoodState) {
+    // Re 1000 cavity with plain SIMPLE and no under-relaxation blows up within a few
+    // iterations
+    const auto dir = scratch("diverge");
+    const auto r = runFreerun("run " + caseDeck("cavity-re1000") +
+                              " --set solver.algorithm=simple --set solver.relaxation.U=1"
+                              " --set solver.relaxation.p=1 --set mesh.cells=[32,32,1]"
+                              " --set output.directory=" +
+                              dir.string());
+    EXPECT_EQ(r.exitCode, 3) << r.output;
+    EXPECT_NE(r.output.find("diverged at iteration"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("in cell"), std::string::npos) << r.output;
+    const auto s = readJson(dir / "summary.json");
+    EXPECT_EQ(s.at("status").asString(), "diverged");
+    EXPECT_TRUE(s.contains("diverged_at"));
+    EXPECT_TRUE(fs::exists(dir / "fields_1.vtu"));
+    const auto res = freerun::io::readCsv(dir / "residuals.csv");
+    for (const auto& row : res.rows)
+        for (double v : row) EXPECT_TRUE(std::isfinite(v)) << "a non-finite residual was logged";
+}
+
+TEST(RunControl, SigtermFinishesTheIterationWritesResultsAndExitsWith4) {
+    const auto dir = scratch("interrupt");
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+        const std::string deck = caseDeck("cavity-re100");
+        const std::string out = "output.directory=" + dir.string();
+        if (!std::freopen("/dev/null", "w", stdout)) _exit(126);
+        execl(FREERUN_EXE, FREERUN_EXE, "run", deck.c_str(), "--set", out.c_str(), nullptr);
+        _exit(127);
+    }
+    // wait until the run has started iterating (residuals.csv has rows), then stop it
+    for (int i = 0; i < 200; ++i) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        if (fs::exists(dir / "residuals.csv") && fs::file_size(dir / "residuals.csv") > 200) break;
+    }
+    kill(pid, SIGTERM);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 4);
+    const auto s = readJson(dir / "summary.json");
+    EXPECT_EQ(s.at("status").asString(), "interrupted");
+    EXPECT_GT(s.at("iterations").asNumber(), 0);
+    EXPECT_LT(s.at("iterations").asNumber(), 1000);
+    EXPECT_TRUE(fs::exists(dir / "fields.pvd"));
+    for (const auto& e : fs::directory_iterator(dir))
+        EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << e.path();
+}
