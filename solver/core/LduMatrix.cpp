@@ -137,33 +137,6 @@ template <class T> std::vector<T> FvMatrix<T>::H(const std::vector<T>& x) const 
     return h;
 }
 
-template <class T> double FvMatrix<T>::residual(const std::vector<T>& x) const {
-    const std::size_t n = x.size();
-    double worst = 0.0;
-    std::vector<double> xc(n), Ax(n);
-    const std::vector<double> rowOff = A.sumOffDiag();
-    for (int k = 0; k < Components<T>::n; ++k) {
-        double mean = 0;
-        for (std::size_t c = 0; c < n; ++c) mean += (xc[c] = Components<T>::get(x[c], k));
-        mean /= static_cast<double>(std::max<std::size_t>(n, 1));
-        A.multiply(xc, Ax);
-        double res = 0, norm = 0;
-        for (std::size_t c = 0; c < n; ++c) {
-            const double d = Components<T>::get(bDiag[c], k);
-            const double ax = Ax[c] + d * xc[c];
-            const double b = Components<T>::get(source[c], k);
-            // OpenFOAM normalisation: sum(|Ax - A xbar| + |b - A xbar|)
-            const double axbar = (A.diag[c] + d + rowOff[c]) * mean;
-            res += std::abs(b - ax);
-            norm += std::abs(ax - axbar) + std::abs(b - axbar);
-        }
-        // a component that is identically zero (2D) has zero norm and zero residual
-        const double r = norm > 1e-300 ? res / norm : 0.0;
-        worst = std::max(worst, r);
-    }
-    return worst;
-}
-
 template class FvMatrix<double>;
 template class FvMatrix<Vec3>;
 

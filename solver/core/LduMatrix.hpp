@@ -62,10 +62,6 @@ public:
     /// H(x) = source - sum a_N x_N - (bDiag - avg(bDiag)) x : everything but the central
     /// coefficient, per unit cell (not divided by V).
     std::vector<T> H(const std::vector<T>& x) const;
-
-    /// Normalised residual |b - Ax| / norm (OpenFOAM's definition) per component; the max
-    /// over components is returned.
-    double residual(const std::vector<T>& x) const;
 };
 
 } // namespace freerun::core

@@ -74,6 +74,34 @@ std::vector<double> interpolate(const Mesh& m, const std::vector<double>& cells,
 
 } // namespace fvc
 
+namespace {
+// Over-relaxed split of an internal face, S_f = E_f + T_f with E_f = d |S_f|^2 / (S_f . d)
+// (Jasak 1996): the implicit coefficient |S_f|^2 / (S_f . d) per unit diffusivity, and T_f
+// for the explicit non-orthogonal correction.
+struct InternalSplit {
+    double coeff;
+    Vec3 T;
+};
+inline InternalSplit overRelaxedSplit(const Mesh& m, Label f) {
+    const Vec3& Sf = m.Sf[f];
+    const Vec3& d = m.delta[f];
+    const double c = Sf.squaredNorm() / Sf.dot(d);
+    return {c, Sf - d * c};
+}
+// A boundary face: the coefficient |S_f| / d_n with the normal distance d_n of the cell
+// centre, and k = d - d_n n, which moves the cell value onto the face normal through C_f.
+struct BoundarySplit {
+    double coeff;
+    Vec3 k;
+};
+inline BoundarySplit boundarySplit(const Mesh& m, Label f) {
+    const Vec3 n = m.Sf[f] / m.magSf[f];
+    const Vec3& db = m.delta[f];
+    const double dn = n.dot(db);
+    return {m.magSf[f] / dn, db - dn * n};
+}
+} // namespace
+
 namespace fvm {
 
 template <class T>
@@ -180,19 +208,16 @@ FvMatrix<T> laplacian(const std::vector<double>& gammaFace, const VolField<T>& x
     const bool correct = !grad.empty();
     for (Label f = 0; f < m.nInternalFaces(); ++f) {
         const Label o = m.owner[f], n = m.neighbour[f];
-        const Vec3& Sf = m.Sf[f];
-        const Vec3& d = m.delta[f];
-        const double sd = Sf.dot(d);
-        const double a = gammaFace[f] * Sf.squaredNorm() / sd; // over-relaxed |E|/|d|
+        const InternalSplit split = overRelaxedSplit(m, f);
+        const double a = gammaFace[f] * split.coeff;
         A.upper[f] += a;
         A.lower[f] += a;
         A.diag[o] -= a;
         A.diag[n] -= a;
         if (correct) {
-            const Vec3 Tf = Sf - d * (Sf.squaredNorm() / sd);
             const double w = m.weight[f];
             const typename GradType<T>::type gf = w * grad[o] + (1 - w) * grad[n];
-            const T c = gammaFace[f] * dotGrad(Tf, gf);
+            const T c = gammaFace[f] * dotGrad(split.T, gf);
             M.source[o] -= c;
             M.source[n] += c;
         }
@@ -204,21 +229,16 @@ FvMatrix<T> laplacian(const std::vector<double>& gammaFace, const VolField<T>& x
             continue; // zero normal gradient (inletOutlet: inflow faces are lagged in value only)
         for (Label f = patch.start; f < patch.start + patch.size; ++f) {
             const Label o = m.owner[f];
-            const Vec3 n = m.Sf[f] / m.magSf[f];
-            const Vec3& db = m.delta[f];
-            const double dn = n.dot(db);
-            const double a = gammaFace[f] * m.magSf[f] / dn;
+            const BoundarySplit split = boundarySplit(m, f);
+            const double a = gammaFace[f] * split.coeff;
             if (kind == BcKind::fixedValue) {
                 A.diag[o] -= a;
                 M.source[o] -= a * x.bface(f);
-                if (correct) {
-                    // evaluate the cell value on the face normal through Cf
-                    const Vec3 k = db - dn * n;
-                    M.source[o] += a * dotGrad(k, grad[o]);
-                }
+                if (correct) M.source[o] += a * dotGrad(split.k, grad[o]);
             } else if (kind == BcKind::symmetry) {
                 if constexpr (std::is_same_v<T, Vec3>) {
                     // value = -a (x_P . n) n: implicit n_i^2 part, explicit cross terms
+                    const Vec3 n = m.Sf[f] / m.magSf[f];
                     const Vec3& xp = x.cells[o];
                     for (int i = 0; i < 3; ++i) {
                         M.bDiag[o][i] -= a * n[i] * n[i];
@@ -256,14 +276,11 @@ std::vector<double> laplacianFlux(const std::vector<double>& gammaFace, const Sc
     const bool correct = !grad.empty();
     for (Label f = 0; f < m.nInternalFaces(); ++f) {
         const Label o = m.owner[f], n = m.neighbour[f];
-        const Vec3& Sf = m.Sf[f];
-        const Vec3& d = m.delta[f];
-        const double sd = Sf.dot(d);
-        double v = gammaFace[f] * Sf.squaredNorm() / sd * (x.cells[n] - x.cells[o]);
+        const InternalSplit split = overRelaxedSplit(m, f);
+        double v = gammaFace[f] * split.coeff * (x.cells[n] - x.cells[o]);
         if (correct) {
-            const Vec3 Tf = Sf - d * (Sf.squaredNorm() / sd);
             const double w = m.weight[f];
-            v += gammaFace[f] * Tf.dot(w * grad[o] + (1 - w) * grad[n]);
+            v += gammaFace[f] * split.T.dot(w * grad[o] + (1 - w) * grad[n]);
         }
         flux[f] = v;
     }
@@ -272,12 +289,10 @@ std::vector<double> laplacianFlux(const std::vector<double>& gammaFace, const Sc
         if (x.patches[p].kind != BcKind::fixedValue) continue;
         for (Label f = patch.start; f < patch.start + patch.size; ++f) {
             const Label o = m.owner[f];
-            const Vec3 n = m.Sf[f] / m.magSf[f];
-            const Vec3& db = m.delta[f];
-            const double dn = n.dot(db);
+            const BoundarySplit split = boundarySplit(m, f);
             double xp = x.cells[o];
-            if (correct) xp += (db - dn * n).dot(grad[o]);
-            flux[f] = gammaFace[f] * m.magSf[f] / dn * (x.bface(f) - xp);
+            if (correct) xp += split.k.dot(grad[o]);
+            flux[f] = gammaFace[f] * split.coeff * (x.bface(f) - xp);
         }
     }
     return flux;
