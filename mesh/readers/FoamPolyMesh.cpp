@@ -1,5 +1,7 @@
 #include "FoamPolyMesh.hpp"
 
+#include "TextFile.hpp"
+
 #include "../MeshBuilder.hpp"
 
 #include <algorithm>
@@ -36,14 +38,7 @@ public:
                                 name_ + "' (run gunzip or foamFormatConvert)");
             throw MeshError(name_ + ": file not found");
         }
-        std::ifstream in(path, std::ios::binary);
-        if (!in) throw MeshError(name_ + ": cannot open file");
-        in.seekg(0, std::ios::end);
-        const auto size = static_cast<std::size_t>(in.tellg());
-        in.seekg(0, std::ios::beg);
-        text_.resize(size);
-        if (size > 0 && !in.read(text_.data(), static_cast<std::streamsize>(size)))
-            throw MeshError(name_ + ": read error");
+        text_ = text::readWholeFile(path);
     }
 
     const std::string& name() const { return name_; }
@@ -111,26 +106,21 @@ public:
 
     Label readLabel() {
         skipSpace();
-        const char* b = text_.data() + pos_;
-        const char* e = text_.data() + text_.size();
         long long v = 0;
-        auto [p, ec] = std::from_chars(b, e, v);
-        if (ec != std::errc() || (p < e && isWordChar(*p))) fail("an integer");
+        const std::size_t n = text::scanInteger(text_, pos_, v, isWordChar);
+        if (n == 0) fail("an integer");
         if (v < std::numeric_limits<Label>::min() || v > std::numeric_limits<Label>::max())
             fail("an integer that fits in 32 bits");
-        pos_ += static_cast<std::size_t>(p - b);
+        pos_ += n;
         return static_cast<Label>(v);
     }
 
     double readScalar() {
         skipSpace();
-        if (pos_ < text_.size() && text_[pos_] == '+') ++pos_;
-        const char* b = text_.data() + pos_;
-        const char* e = text_.data() + text_.size();
         double v = 0;
-        auto [p, ec] = std::from_chars(b, e, v);
-        if (ec != std::errc() || !std::isfinite(v) || (p < e && isWordChar(*p))) fail("a number");
-        pos_ += static_cast<std::size_t>(p - b);
+        const std::size_t n = text::scanReal(text_, pos_, v, isWordChar);
+        if (n == 0) fail("a number");
+        pos_ += n;
         return v;
     }
 

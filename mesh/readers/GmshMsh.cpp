@@ -1,5 +1,7 @@
 #include "GmshMsh.hpp"
 
+#include "TextFile.hpp"
+
 #include "../MeshBuilder.hpp"
 
 #include <algorithm>
@@ -20,18 +22,8 @@ namespace {
 // Whitespace-separated tokens with line counting; every failure names file:line.
 class MshScanner {
 public:
-    explicit MshScanner(const fs::path& path) : name_(path.string()) {
-        std::error_code ec;
-        if (!fs::exists(path, ec)) throw MeshError(name_ + ": file not found");
-        std::ifstream in(path, std::ios::binary);
-        if (!in) throw MeshError(name_ + ": cannot open file");
-        in.seekg(0, std::ios::end);
-        const auto size = static_cast<std::size_t>(in.tellg());
-        in.seekg(0, std::ios::beg);
-        text_.resize(size);
-        if (size > 0 && !in.read(text_.data(), static_cast<std::streamsize>(size)))
-            throw MeshError(name_ + ": read error");
-    }
+    explicit MshScanner(const fs::path& path)
+        : name_(path.string()), text_(text::readWholeFile(path)) {}
 
     /// Line of the next token.
     int line() {
@@ -74,23 +66,18 @@ public:
 
     long long integer(const char* what) {
         skipSpace();
-        const char* b = text_.data() + pos_;
-        const char* e = text_.data() + text_.size();
         long long v = 0;
-        auto [p, ec] = std::from_chars(b, e, v);
-        if (ec != std::errc() || (p < e && !isSpace(*p))) fail(what);
-        pos_ += static_cast<std::size_t>(p - b);
+        const std::size_t n = text::scanInteger(text_, pos_, v, [](char c) { return !isSpace(c); });
+        if (n == 0) fail(what);
+        pos_ += n;
         return v;
     }
     double real(const char* what) {
         skipSpace();
-        if (pos_ < text_.size() && text_[pos_] == '+') ++pos_;
-        const char* b = text_.data() + pos_;
-        const char* e = text_.data() + text_.size();
         double v = 0;
-        auto [p, ec] = std::from_chars(b, e, v);
-        if (ec != std::errc() || !std::isfinite(v) || (p < e && !isSpace(*p))) fail(what);
-        pos_ += static_cast<std::size_t>(p - b);
+        const std::size_t n = text::scanReal(text_, pos_, v, [](char c) { return !isSpace(c); });
+        if (n == 0) fail(what);
+        pos_ += n;
         return v;
     }
     std::string quoted(const char* what) {
