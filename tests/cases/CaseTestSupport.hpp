@@ -4,6 +4,8 @@
 #include "solver/io/Csv.hpp"
 #include "solver/io/Json.hpp"
 
+#include "../TestFiles.hpp"
+
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -29,18 +31,6 @@ inline CommandResult runFreerun(const std::string& args) {
     const int status = pclose(p);
     r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     return r;
-}
-
-/// A fresh scratch folder under the build tree for one test.
-inline std::filesystem::path scratch(const std::string& name) {
-    const auto dir = std::filesystem::path(FREERUN_BINARY_DIR) / "tests" / "scratch" / name;
-    std::filesystem::remove_all(dir);
-    std::filesystem::create_directories(dir);
-    return dir;
-}
-
-inline void writeFile(const std::filesystem::path& p, const std::string& text) {
-    std::ofstream(p) << text;
 }
 
 inline io::Json readJson(const std::filesystem::path& p) {

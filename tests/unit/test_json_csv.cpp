@@ -1,3 +1,4 @@
+#include "../TestFiles.hpp"
 #include "solver/io/Csv.hpp"
 #include "solver/io/Json.hpp"
 
@@ -16,18 +17,10 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path scratchDir(const std::string& name) {
-    const fs::path d = fs::path(FREERUN_BINARY_DIR) / "test_scratch" / name;
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
+    return freerun::testing::scratch("io/" + name);
 }
 
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
+using freerun::testing::slurp;
 
 bool sameBits(double a, double b) {
     return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);

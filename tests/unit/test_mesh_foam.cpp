@@ -1,5 +1,6 @@
 // OpenFOAM polyMesh reader/writer against OpenFOAM itself (blockMesh, checkMesh from the
 // Debian `openfoam` package; setup.sh installs it). A missing OpenFOAM is a failure.
+#include "../TestFiles.hpp"
 #include "mesh/generators/BoxMesh.hpp"
 #include "mesh/readers/FoamPolyMesh.hpp"
 
@@ -19,23 +20,13 @@ namespace {
 
 const char* foamEnv = "WM_PROJECT_DIR=/usr/share/openfoam ";
 
+using freerun::testing::lineCount;
+using freerun::testing::slurp;
 fs::path scratch(const std::string& name) {
-    const fs::path d = fs::path(FREERUN_BINARY_DIR) / "tests" / "meshio" / name;
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
+    return freerun::testing::scratch("meshio/" + name);
 }
-
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
 void spit(const fs::path& p, const std::string& text) {
-    std::ofstream out(p, std::ios::binary | std::ios::trunc);
-    out << text;
+    freerun::testing::writeFile(p, text);
 }
 
 bool onPath(const std::string& exe) {
@@ -241,10 +232,6 @@ std::string readError(const fs::path& dir) {
         return e.what();
     }
     return "(no MeshError)";
-}
-
-int lineCount(const std::string& text) {
-    return 1 + static_cast<int>(std::count(text.begin(), text.end(), '\n'));
 }
 
 } // namespace

@@ -1,5 +1,6 @@
 // Gmsh MSH 4.1 reader against meshes made by the gmsh executable (setup.sh installs it;
 // a missing gmsh is a failure) and against small hand-written files.
+#include "../TestFiles.hpp"
 #include "mesh/readers/FoamPolyMesh.hpp"
 #include "mesh/readers/GmshMsh.hpp"
 
@@ -19,23 +20,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
+using freerun::testing::lineCount;
+using freerun::testing::slurp;
 fs::path scratch(const std::string& name) {
-    const fs::path d = fs::path(FREERUN_BINARY_DIR) / "tests" / "meshio" / ("gmsh_" + name);
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
+    return freerun::testing::scratch("meshio/gmsh_" + name);
 }
-
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
 void spit(const fs::path& p, const std::string& text) {
-    std::ofstream out(p, std::ios::binary | std::ios::trunc);
-    out << text;
+    freerun::testing::writeFile(p, text);
 }
 
 /// Writes name.geo in a fresh directory and meshes it; returns the .msh path.
@@ -262,10 +253,6 @@ std::string readError(const fs::path& file) {
         return e.what();
     }
     return "(no MeshError)";
-}
-
-int lineCount(const std::string& text) {
-    return 1 + static_cast<int>(std::count(text.begin(), text.end(), '\n'));
 }
 
 } // namespace

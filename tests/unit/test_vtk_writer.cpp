@@ -1,3 +1,4 @@
+#include "../TestFiles.hpp"
 #include "mesh/MeshBuilder.hpp"
 #include "mesh/generators/BoxMesh.hpp"
 #include "solver/io/VtkWriter.hpp"
@@ -37,10 +38,7 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path scratchDir(const std::string& name) {
-    const fs::path d = fs::path(FREERUN_BINARY_DIR) / "test_scratch" / name;
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
+    return freerun::testing::scratch("vtk/" + name);
 }
 
 vtkSmartPointer<vtkUnstructuredGrid> readVtu(const fs::path& p) {
