@@ -36,7 +36,15 @@ double Residuals::max() const {
 IncompressibleFlow::IncompressibleFlow(const Mesh& mesh, FlowSettings settings)
     : U("U", mesh), p("p", mesh), phi(static_cast<std::size_t>(mesh.nFaces()), 0.0), mesh_(mesh),
       s_(std::move(settings)), grad_(mesh, s_.gradient, s_.limiter),
-      nuFace_(static_cast<std::size_t>(mesh.nFaces()), s_.nu), emptyDir_(emptyDirection(mesh)) {}
+      nuFace_(static_cast<std::size_t>(mesh.nFaces()), s_.nu),
+      emptyDir_(emptyDirection(
+          mesh)) { // faces whose centre is off the line between the cell centres need the skewness
+    // correction of the face flux; on other meshes it is exactly zero and skipped
+    for (Label f = 0; f < mesh.nInternalFaces() && !skewed_; ++f) {
+        const Vec3 s = mesh.Cf[f] - (mesh.C[mesh.owner[f]] + (1 - mesh.weight[f]) * mesh.delta[f]);
+        skewed_ = s.norm() > 1e-10 * mesh.delta[f].norm();
+    }
+}
 
 bool IncompressibleFlow::pressureFixed() const {
     for (const auto& pf : p.patches)
@@ -213,7 +221,7 @@ Residuals IncompressibleFlow::outerIteration(bool transient, bool firstStep, dou
         const std::vector<double>& rA = simplec ? rAtU : rAU;
 
         std::vector<double> phiHbyA = fvc::flux(HbyA);
-        {
+        if (skewed_) {
             const auto gradHbyA = grad_(HbyA);
             for (Label f = 0; f < ni; ++f) phiHbyA[f] += skewCorrection(m, gradHbyA, f);
         }
@@ -233,7 +241,7 @@ Residuals IncompressibleFlow::outerIteration(bool transient, bool firstStep, dou
         if (alphaU < 1.0) {
             for (Label f = 0; f < ni; ++f)
                 phiHbyA[f] += (1 - alphaU) * (phiPrev[f] - interpolatedFlux(Uprev, f) -
-                                              skewCorrection(m, gradU, f));
+                                              (skewed_ ? skewCorrection(m, gradU, f) : 0.0));
         }
         if (transient) {
             const double c1 = bdf2 ? 2.0 : 1.0, c2 = bdf2 ? -0.5 : 0.0;

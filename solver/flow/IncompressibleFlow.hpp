@@ -92,6 +92,7 @@ private:
     double time_ = 0;
     int steps_ = 0;
     Vec3 emptyDir_;
+    bool skewed_ = false; ///< some face centre lies off its owner-neighbour line
 
     Residuals outerIteration(bool transient, bool firstStep, double alphaU, double alphaP);
     void updateBackflowValues();
