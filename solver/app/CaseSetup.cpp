@@ -103,9 +103,11 @@ std::unique_ptr<mesh::Mesh> buildMesh(const io::Deck& deck) {
         m = makeMesh(deck);
         mesh::requireValidMesh(*m);
     } catch (const mesh::MeshError& e) {
+        // point at the key that names the file for read meshes, else at the mesh type
         const DeckNode n = deck.root()["mesh"];
-        throw n["type"].error(std::string("a mesh that cannot be used: ") + e.what(),
-                              "a valid mesh");
+        const std::string type = n["type"].string();
+        const char* key = type == "openfoam" ? "path" : type == "gmsh" ? "file" : "type";
+        throw n[key].error(std::string("a mesh that cannot be used: ") + e.what(), "a valid mesh");
     }
     return m;
 }
