@@ -66,3 +66,45 @@ TEST(Cli, MeshReportsQualityAndExportsToOpenFoam) {
     pclose(p);
     EXPECT_NE(out.find("Mesh OK."), std::string::npos) << out;
 }
+
+TEST(Cli, GmshMeshRunsThroughTheDeck) {
+    // a channel meshed by Gmsh with physical surfaces as patches, typed from the deck
+    const auto dir = scratch("cli_gmsh");
+    writeFile(dir / "channel.geo", R"(
+SetFactory("OpenCASCADE");
+Box(1) = {0, 0, 0, 2, 1, 0.2};
+Physical Surface("inlet") = {1};
+Physical Surface("outlet") = {2};
+Physical Surface("walls") = {3, 4, 5, 6};
+Physical Volume("fluid") = {1};
+Mesh.MeshSizeMax = 0.2;
+)");
+    const std::string gmsh = "cd " + dir.string() +
+                             " && gmsh -3 -format msh41 channel.geo -o channel.msh > gmsh.log 2>&1";
+    ASSERT_EQ(std::system(gmsh.c_str()), 0) << slurp(dir / "gmsh.log");
+    writeFile(dir / "case.yaml", R"(mesh:
+  type: gmsh
+  file: channel.msh
+  patch_types: {walls: wall}
+fluid: {density: 1, kinematic_viscosity: 0.1, gravity: [0, 0, 0]}
+solver: {max_iterations: 2000, tolerance: 1e-8}
+boundary:
+  inlet: {type: velocity_inlet, velocity: [1, 0, 0]}
+  outlet: {type: pressure_outlet}
+  walls: {type: wall}
+forces:
+  - {name: walls, patches: [walls], reference: {area: 1, speed: 1}}
+)");
+    const auto r = runFreerun("run " + (dir / "case.yaml").string());
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const auto s = readJson(dir / "results" / "summary.json");
+    EXPECT_EQ(s.at("status").asString(), "converged");
+    // the walls carry the pressure drop and the shear: net force pushes the walls downstream
+    const auto& f = s.at("forces").at("walls").at("force");
+    std::printf("Gmsh tet channel: %g cells, %g iterations, wall force x = %.4g N\n",
+                s.at("cells").asNumber(), s.at("iterations").asNumber(), f.at(0).asNumber());
+    EXPECT_GT(f.at(0).asNumber(), 0);
+    // the channel is symmetric in y (up to the unstructured tets), so the net y force on
+    // the walls is small next to the streamwise force
+    EXPECT_LT(std::abs(f.at(1).asNumber()), 0.05 * f.at(0).asNumber());
+}
