@@ -50,11 +50,27 @@ fr_status=$(/usr/bin/python3 -c "import json;print(json.load(open('$work/fr/summ
 fr_time=$(grep "Elapsed (wall clock)" time.freerun | awk '{print $NF}')
 fr_mem=$(grep "Maximum resident set size" time.freerun | awk '{print $NF}')
 
+# --- same answer? cell-by-cell velocity difference (both keep the polyMesh cell order)
+cmp=$(/usr/bin/python3 - "$work/of/$of_iters/U" "$work/fr/fields_1.vtu" <<'PY'
+import sys, re, math
+import vtk
+txt = open(sys.argv[1]).read()
+body = txt[txt.index("internalField"):]
+n = int(re.search(r"List<vector>\s*(\d+)", body).group(1))
+vals = re.findall(r"\(([-+0-9.eE]+) ([-+0-9.eE]+) ([-+0-9.eE]+)\)", body)[:n]
+r = vtk.vtkXMLUnstructuredGridReader(); r.SetFileName(sys.argv[2]); r.Update()
+U = r.GetOutput().GetCellData().GetArray("U")
+d = [math.dist([float(a) for a in vals[i]], U.GetTuple3(i)) for i in range(n)]
+print(f"{max(d)/10:.4f} {math.sqrt(sum(x*x for x in d)/n)/10:.5f}")
+PY
+)
+du_max=${cmp% *}; du_rms=${cmp#* }
+
 secs() { echo "$1" | awk -F: '{ if (NF==3) print $1*3600+$2*60+$3; else if (NF==2) print $1*60+$2; else print $1 }'; }
 of_s=$(secs "$of_time"); fr_s=$(secs "$fr_time")
-table=$(/usr/bin/python3 - "$of_iters" "$of_s" "$of_mem" "$fr_iters" "$fr_s" "$fr_mem" "$fr_status" <<'PY'
+table=$(/usr/bin/python3 - "$of_iters" "$of_s" "$of_mem" "$fr_iters" "$fr_s" "$fr_mem" "$fr_status" "$du_max" "$du_rms" <<'PY'
 import sys
-oi, os_, om, fi, fs, fm, st = sys.argv[1:]
+oi, os_, om, fi, fs, fm, st, dmax, drms = sys.argv[1:]
 oi, fi = int(oi), int(fi); os_, fs = float(os_), float(fs); om, fm = int(om), int(fm)
 cells = 12225
 print("| | OpenFOAM v1912 simpleFoam | freerun | freerun / OpenFOAM |")
@@ -64,6 +80,9 @@ print(f"| time to converge (s) | {os_:.2f} | {fs:.2f} | {fs/os_:.2f} |")
 print(f"| time per iteration (ms) | {1000*os_/oi:.2f} | {1000*fs/fi:.2f} | {(fs/fi)/(os_/oi):.2f} |")
 print(f"| peak memory (MB) | {om/1024:.1f} | {fm/1024:.1f} | {fm/om:.2f} |")
 print(f"| peak memory per cell (kB) | {om/cells:.2f} | {fm/cells:.2f} | |")
+print()
+print(f"Same answer: the converged velocity fields differ by at most {dmax} and by {drms} rms "
+      f"(cell by cell, relative to the 10 m/s inlet speed).")
 PY
 )
 echo "$table"
