@@ -75,6 +75,14 @@ double residualNorm(const LduMatrix& A, const std::vector<double>& x, const std:
 
 SolverStats solve(const LduMatrix& A, std::vector<double>& x, const std::vector<double>& b,
                   const SolverSettings& s) {
+    // Names are checked before anything else: an unknown preconditioner would otherwise run
+    // the DILU sweeps on an unfactored diagonal, and an already converged system would hide
+    // a bad solver name.
+    if (s.solver != "cg" && s.solver != "bicgstab" && s.solver != "gauss_seidel")
+        throw SolverError("unknown linear solver '" + s.solver + "'");
+    if (s.preconditioner != "ic" && s.preconditioner != "ilu" && s.preconditioner != "jacobi" &&
+        s.preconditioner != "none")
+        throw SolverError("unknown preconditioner '" + s.preconditioner + "'");
     const std::size_t n = x.size();
     SolverStats st;
     std::vector<double> Ax(n), r(n);
@@ -92,6 +100,10 @@ SolverStats solve(const LduMatrix& A, std::vector<double>& x, const std::vector<
 
     if (s.solver == "gauss_seidel") {
         const Mesh& m = A.mesh();
+        for (std::size_t c = 0; c < n; ++c)
+            if (A.diag[c] == 0)
+                throw SolverError("linear solver: zero diagonal in Gauss-Seidel",
+                                  static_cast<Label>(c));
         // symmetric Gauss-Seidel sweeps using face-to-cell addressing
         std::vector<std::vector<std::pair<Label, double>>> rows; // built once per solve
         rows.resize(n);
