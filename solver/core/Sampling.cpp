@@ -2,6 +2,8 @@
 
 #include <nanoflann.hpp>
 
+#include <cmath>
+
 namespace freerun::core {
 
 namespace {
@@ -50,9 +52,18 @@ Label PointLocator::nearest(const Vec3& x) const {
 template <class T>
 T sampleAt(const PointLocator& loc, const VolField<T>& f,
            const std::vector<typename GradType<T>::type>& grad, const Vec3& x) {
-    const Label k = loc.nearest(x);
-    if (k < 0) return f.bface(-k - 1);
     const Mesh& m = loc.mesh();
+    Label k = loc.nearest(x);
+    if (k < 0) {
+        // A point on the face reads the boundary value; one inside the cell, merely closer
+        // to the face centre than to any cell centre, is reconstructed from the face's
+        // cell (returning the face value there was an O(h) error next to every wall).
+        const Label bf = -k - 1;
+        const Vec3 n = m.Sf[bf] / m.magSf[bf];
+        const double dn = std::abs(n.dot(m.delta[bf]));
+        if (std::abs(n.dot(x - m.Cf[bf])) <= 1e-9 * dn) return f.bface(bf);
+        k = m.owner[bf];
+    }
     return f.cells[k] + dotGrad(Vec3(x - m.C[k]), grad[k]);
 }
 

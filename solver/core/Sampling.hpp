@@ -1,7 +1,8 @@
 #pragma once
 // Point sampling of cell fields (line probes): the value at x is reconstructed from the
-// nearest cell centre with its gradient, phi_c + grad(phi)_c . (x - C_c), or taken from
-// the nearest boundary face when that is closer (so points on walls read the wall value).
+// nearest cell centre with its gradient, phi_c + grad(phi)_c . (x - C_c). When a boundary
+// face centre is nearer, a point on that face's plane reads the boundary value (points on
+// walls read the wall value) and any other point is reconstructed from the face's cell.
 // Nearest-point search by a k-d tree (nanoflann), built once per mesh.
 
 #include "Field.hpp"
