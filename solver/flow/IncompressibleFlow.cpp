@@ -199,46 +199,32 @@ Residuals IncompressibleFlow::outerIteration(bool transient, bool firstStep, dou
             if (pf.kind == BcKind::inletOutlet) pf.kind = BcKind::zeroGradient;
         const std::vector<Vec3> H = UEqn.H(U.cells);
         for (Label c = 0; c < nc; ++c) HbyA.cells[c] = H[c] / A[c];
+        if (simplec) {
+            const auto H1 = UEqn.A.sumOffDiag();
+            rAtU.resize(static_cast<std::size_t>(nc));
+            for (Label c = 0; c < nc; ++c) {
+                rAtU[c] = m.V[c] / (A[c] + H1[c]);
+                HbyA.cells[c] -= (rAU[c] - rAtU[c]) * gradP[c];
+            }
+        }
         if (emptyDir_.squaredNorm() > 0)
             for (auto& h : HbyA.cells) h -= emptyDir_ * emptyDir_.dot(h);
         HbyA.correctBoundary();
+        const std::vector<double>& rA = simplec ? rAtU : rAU;
 
         std::vector<double> phiHbyA = fvc::flux(HbyA);
         {
             const auto gradHbyA = grad_(HbyA);
             for (Label f = 0; f < ni; ++f) phiHbyA[f] += skewCorrection(m, gradHbyA, f);
         }
+        // Rhie-Chow consistency: relaxation (Majumdar 1988) and time-step (ddt) corrections,
+        // so the converged flux depends on neither the relaxation factor nor the time step.
         auto faceValues = [&](const std::vector<double>& cellValues) {
             std::vector<double> b(static_cast<std::size_t>(nf - ni));
             for (Label f = ni; f < nf; ++f)
                 b[static_cast<std::size_t>(f - ni)] = cellValues[m.owner[f]];
             return fvc::interpolate(m, cellValues, b);
         };
-        if (simplec) {
-            // SIMPLEC moves the part (rAU - rAtU) grad p of the pressure term into HbyA. The
-            // flux takes it as a face gradient, -(rAU - rAtU)_f snGrad(p) |S_f| (as
-            // OpenFOAM's consistent formulation), not as interpolated cell gradients:
-            // otherwise the Rhie-Chow term of the converged flux has the coefficient rAtU /
-            // alpha_U instead of rAU / alpha_U, and the steady state depends on alpha_U (by
-            // 4% of the lid speed in a Re 100 cavity at alpha_U = 0.9, against SIMPLE).
-            const auto H1 = UEqn.A.sumOffDiag();
-            rAtU.resize(static_cast<std::size_t>(nc));
-            std::vector<double> dA(static_cast<std::size_t>(nc));
-            for (Label c = 0; c < nc; ++c) {
-                rAtU[c] = m.V[c] / (A[c] + H1[c]);
-                dA[c] = rAU[c] - rAtU[c];
-                HbyA.cells[c] -= dA[c] * gradP[c];
-            }
-            if (emptyDir_.squaredNorm() > 0)
-                for (auto& h : HbyA.cells) h -= emptyDir_ * emptyDir_.dot(h);
-            const std::vector<Vec3> noGrad;
-            const auto dFlux =
-                laplacianFlux(faceValues(dA), p, s_.nonOrthCorrectors > 0 ? gradP : noGrad);
-            for (Label f = 0; f < nf; ++f) phiHbyA[f] -= dFlux[f];
-        }
-        const std::vector<double>& rA = simplec ? rAtU : rAU;
-        // Rhie-Chow consistency: relaxation (Majumdar 1988) and time-step (ddt) corrections,
-        // so the converged flux depends on neither the relaxation factor nor the time step.
         const std::vector<double> rAf = faceValues(rA);
         auto interpolatedFlux = [&](const std::vector<Vec3>& u, Label f) {
             const double w = m.weight[f];
