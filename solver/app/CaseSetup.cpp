@@ -140,6 +140,7 @@ CaseSetup setupCase(const io::Deck& deck) {
     const DeckNode sch = root["schemes"];
     f.convection = core::convectionSchemeFromString(sch["convection"].string());
     f.gradient = core::gradientMethodFromString(sch["gradient"].string());
+    f.convectionGradient = core::gradientMethodFromString(sch["convection_gradient"].string());
     f.limiter = core::gradientLimiterFromString(sch["gradient_limiter"].string());
     f.timeScheme = core::timeSchemeFromString(sch["time"].string());
     c.maxIterations = sol["max_iterations"].integer();

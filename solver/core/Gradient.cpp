@@ -10,6 +10,7 @@ namespace freerun::core {
 GradientMethod gradientMethodFromString(const std::string& s) {
     if (s == "gauss") return GradientMethod::gauss;
     if (s == "least_squares") return GradientMethod::leastSquares;
+    if (s == "least_squares_weighted") return GradientMethod::leastSquaresWeighted;
     throw std::invalid_argument("unknown gradient scheme '" + s + "'");
 }
 
@@ -31,11 +32,12 @@ Vec3 emptyDirection(const Mesh& m) {
 
 GradientScheme::GradientScheme(const Mesh& m, GradientMethod method, GradientLimiter limiter)
     : mesh_(&m), method_(method), limiter_(limiter), emptyNormal_(emptyDirection(m)) {
-    if (method_ != GradientMethod::leastSquares) return;
+    if (method_ == GradientMethod::gauss) return;
+    const bool weighted = method_ == GradientMethod::leastSquaresWeighted;
     std::vector<Eigen::Matrix3d> G(static_cast<std::size_t>(m.nCells), Eigen::Matrix3d::Zero());
     for (Label f = 0; f < m.nInternalFaces(); ++f) {
         const Vec3& d = m.delta[f];
-        const Eigen::Matrix3d dd = d * d.transpose() / d.squaredNorm();
+        const Eigen::Matrix3d dd = d * d.transpose() / (weighted ? d.squaredNorm() : 1.0);
         G[m.owner[f]] += dd;
         G[m.neighbour[f]] += dd;
     }
@@ -43,7 +45,7 @@ GradientScheme::GradientScheme(const Mesh& m, GradientMethod method, GradientLim
         if (p.type == mesh::PatchType::empty) continue;
         for (Label f = p.start; f < p.start + p.size; ++f) {
             const Vec3& d = m.delta[f];
-            G[m.owner[f]] += d * d.transpose() / d.squaredNorm();
+            G[m.owner[f]] += d * d.transpose() / (weighted ? d.squaredNorm() : 1.0);
         }
     }
     lsInverse_.resize(G.size());
@@ -88,9 +90,11 @@ std::vector<typename GradType<T>::type> GradientScheme::operator()(const VolFiel
         }
         for (Label c = 0; c < m.nCells; ++c) g[c] /= m.V[c];
     } else {
+        const bool weighted = method_ == GradientMethod::leastSquaresWeighted;
         for (Label f = 0; f < m.nInternalFaces(); ++f) {
             const Vec3& d = m.delta[f];
-            const G r = outer(Vec3(d / d.squaredNorm()), T(x[m.neighbour[f]] - x[m.owner[f]]));
+            const G r = outer(Vec3(weighted ? Vec3(d / d.squaredNorm()) : d),
+                              T(x[m.neighbour[f]] - x[m.owner[f]]));
             g[m.owner[f]] += r;
             g[m.neighbour[f]] += r;
         }
@@ -98,7 +102,8 @@ std::vector<typename GradType<T>::type> GradientScheme::operator()(const VolFiel
             if (p.type == mesh::PatchType::empty) continue;
             for (Label f = p.start; f < p.start + p.size; ++f) {
                 const Vec3& d = m.delta[f];
-                g[m.owner[f]] += outer(Vec3(d / d.squaredNorm()), T(fld.bface(f) - x[m.owner[f]]));
+                g[m.owner[f]] += outer(Vec3(weighted ? Vec3(d / d.squaredNorm()) : d),
+                                       T(fld.bface(f) - x[m.owner[f]]));
             }
         }
         for (Label c = 0; c < m.nCells; ++c) g[c] = (lsInverse_[c] * g[c]).eval();

@@ -10,7 +10,8 @@
 
 namespace freerun::core {
 
-enum class GradientMethod { gauss, leastSquares };
+/// leastSquares: unweighted (Barth 1991); leastSquaresWeighted: weights 1/|d|^2.
+enum class GradientMethod { gauss, leastSquares, leastSquaresWeighted };
 enum class GradientLimiter { none, barthJespersen, venkatakrishnan };
 
 GradientMethod gradientMethodFromString(const std::string& s);

@@ -36,6 +36,7 @@ double Residuals::max() const {
 IncompressibleFlow::IncompressibleFlow(const Mesh& mesh, FlowSettings settings)
     : U("U", mesh), p("p", mesh), phi(static_cast<std::size_t>(mesh.nFaces()), 0.0), mesh_(mesh),
       s_(std::move(settings)), grad_(mesh, s_.gradient, s_.limiter),
+      gradConvection_(mesh, s_.convectionGradient, s_.limiter),
       nuFace_(static_cast<std::size_t>(mesh.nFaces()), s_.nu),
       emptyDir_(emptyDirection(
           mesh)) { // faces whose centre is off the line between the cell centres need the skewness
@@ -148,7 +149,7 @@ Residuals IncompressibleFlow::outerIteration(bool transient, bool firstStep, dou
     // ---- momentum predictor
     const auto gradU = grad_(U);
     FvMatrix<Vec3> UEqn =
-        fvm::div(phi, U, s_.convection, gradU) - fvm::laplacian(nuFace_, U, gradU);
+        fvm::div(phi, U, s_.convection, gradConvection_(U)) - fvm::laplacian(nuFace_, U, gradU);
     // the transposed part of the viscous stress, div(nu (grad U)^T), vanishes for
     // constant nu and solenoidal U; it is omitted here.
     const bool bdf2 = s_.timeScheme == TimeScheme::bdf2 && !firstStep;
@@ -210,10 +211,7 @@ Residuals IncompressibleFlow::outerIteration(bool transient, bool firstStep, dou
         if (simplec) {
             const auto H1 = UEqn.A.sumOffDiag();
             rAtU.resize(static_cast<std::size_t>(nc));
-            for (Label c = 0; c < nc; ++c) {
-                rAtU[c] = m.V[c] / (A[c] + H1[c]);
-                HbyA.cells[c] -= (rAU[c] - rAtU[c]) * gradP[c];
-            }
+            for (Label c = 0; c < nc; ++c) rAtU[c] = m.V[c] / (A[c] + H1[c]);
         }
         if (emptyDir_.squaredNorm() > 0)
             for (auto& h : HbyA.cells) h -= emptyDir_ * emptyDir_.dot(h);
@@ -252,11 +250,24 @@ Residuals IncompressibleFlow::outerIteration(bool transient, bool firstStep, dou
                 phiHbyA[f] += rAUf[f] / s_.dt * corr;
             }
         }
+        const std::vector<Vec3> noGrad;
+        if (simplec) {
+            // SIMPLEC (Van Doormaal & Raithby 1984) in the consistent form: the pressure
+            // equation uses rAtU, and the flux gets (rAtU - rAU)_f grad(p).S_f with the same
+            // face gradient as the pressure flux, so that phi = HbyA_f.S_f - rAU_f grad(p).S_f
+            // exactly as in SIMPLE and the converged state does not depend on alpha_U. The
+            // cell values take the same shift for the velocity correction.
+            const std::vector<Vec3>& gpOld = (s_.nonOrthCorrectors > 0) ? gradP : noGrad;
+            std::vector<double> dA(static_cast<std::size_t>(nc));
+            for (Label c = 0; c < nc; ++c) dA[c] = rAtU[c] - rAU[c];
+            const auto shift = laplacianFlux(faceValues(dA), p, gpOld);
+            for (Label f = 0; f < nf; ++f) phiHbyA[f] += shift[f];
+            for (Label c = 0; c < nc; ++c) HbyA.cells[c] += dA[c] * gradP[c];
+        }
         const std::vector<double> divPhiHbyA = fvc::div(m, phiHbyA);
 
         const std::vector<double> pPrev = p.cells;
         for (int nonOrth = 0; nonOrth <= s_.nonOrthCorrectors; ++nonOrth) {
-            const std::vector<Vec3> noGrad;
             const std::vector<Vec3>& gp = (s_.nonOrthCorrectors > 0) ? gradP : noGrad;
             FvMatrix<double> pEqn = fvm::laplacian(rAf, p, gp);
             // laplacian(rA, p) = div(phiHbyA); negated so the matrix is positive definite

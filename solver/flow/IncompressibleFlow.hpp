@@ -39,6 +39,8 @@ struct FlowSettings {
     core::SolverSettings linearP{"cg", "ic", 1e-12, 0.01, 1000};
     core::ConvectionScheme convection = core::ConvectionScheme::linearUpwind;
     core::GradientMethod gradient = core::GradientMethod::leastSquares;
+    /// Gradient of the convection scheme's upwind reconstruction and TVD ratio.
+    core::GradientMethod convectionGradient = core::GradientMethod::leastSquaresWeighted;
     core::GradientLimiter limiter = core::GradientLimiter::none;
     core::TimeScheme timeScheme = core::TimeScheme::bdf2;
     double dt = 0.0;
@@ -86,6 +88,7 @@ private:
     const Mesh& mesh_;
     FlowSettings s_;
     core::GradientScheme grad_;
+    core::GradientScheme gradConvection_; ///< for the convection scheme's reconstruction
     std::vector<double> nuFace_;
     std::vector<Vec3> Uold_, UoldOld_;
     std::vector<double> phiOld_, phiOldOld_;

@@ -222,7 +222,8 @@ AdvectionResult advect(const Mesh& m, const Vec3& Uin, ConvectionScheme scheme,
         for (Label i = 0; i < pa.size; ++i) T.patches[pi].value[i] = inlet(m.Cf[pa.start + i]);
     }
     T.correctBoundary();
-    const GradientScheme grad(m, GradientMethod::leastSquares);
+    // the gradient the flow solver gives its convection schemes (IncompressibleFlow.hpp)
+    const GradientScheme grad(m, GradientMethod::leastSquaresWeighted);
     SolverSettings ss;
     ss.solver = "bicgstab";
     ss.preconditioner = "ilu";

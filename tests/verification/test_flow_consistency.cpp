@@ -8,14 +8,11 @@
 //      Measured: SIMPLE 0.5 vs 0.9: dU 4.7e-9, dp 1.5e-9, dphi 4.7e-9 (the iteration error left at
 //      residual 1e-10). Asserted below 5e-8. Without the Majumdar term (measured once by
 //      removing it): dU 1.5e-2, dp 1.4e-2, dphi 5.4e-3.
-//      KNOWN DEFECT, test disabled: the SIMPLEC flux interpolates HbyA after its
-//      (rAU - rAtU) grad p shift, so the converged Rhie-Chow coefficient is rAtU / alpha_U
-//      (about 10 rAU / alpha_U at alpha_U = 0.9) and SIMPLEC 0.9 differs from SIMPLE by
-//      dU 3.8e-2, dp 4.7e-2, dphi 2.9e-2. Taking that shift into the flux as the face
-//      gradient -(rAU - rAtU)_f snGrad(p) |S_f| (OpenFOAM's consistent form) brings it to
-//      dU 4.2e-9, but then test_mms's perturbed-hex case loses its order (U 1.15 on
-//      48->96): the smaller Rhie-Chow term exposes a skewed-mesh error of the SIMPLE
-//      flux that the old, larger one damped. Both need fixing together.
+//      SIMPLEC (consistent form: the (rAtU - rAU) pressure flux enters phiHbyA with the
+//      same face gradient as the pressure equation) at alpha_U = 0.9 equals SIMPLE 0.5:
+//      dU 4.2e-9, dp 1.3e-9, dphi 4.2e-9. Before that fix (HbyA shifted by
+//      (rAU - rAtU) grad p before its interpolation) the difference was dU 3.8e-2,
+//      dp 4.7e-2, dphi 2.9e-2.
 //  (b) Time-step independence (the ddt consistency correction): PIMPLE (one outer, two
 //      pressure correctors) with BDF1 and BDF2 at dt = 0.25 and 4 dt = 1 s (CFL 8 and 32)
 //      marched to steady state, compared with each other and with SIMPLE. Measured with
@@ -177,8 +174,7 @@ TEST(FlowConsistency, SteadyStateIndependentOfRelaxation) {
     EXPECT_LT(ab.max(), 5e-8);
 }
 
-// Disabled: fails by 4e-2 (the known SIMPLEC defect in the file comment).
-TEST(FlowConsistency, DISABLED_SimplecSteadyStateEqualsSimple) {
+TEST(FlowConsistency, SimplecSteadyStateEqualsSimple) {
     const State& a = simpleHalf();
     const State c = runSimple(flow::Algorithm::simplec, 0.9);
     report("SIMPLEC alpha_U 0.9", c);

@@ -17,6 +17,13 @@
 // pressure converges a little below 2: near the boundary its gradient is reconstructed
 // one-sidedly). The pressure has no boundary condition of its own (zero gradient, level
 // pinned in one cell), so it is compared as p - mean(p).
+//
+// What the perturbed family needs (measured 2026-12-12, 48->96, seeds 12345 / 1): with
+// 1/|d|^2-weighted least-squares gradients everywhere the orders were U 1.15-1.29,
+// p 1.39-1.46 once SIMPLEC was made consistent with SIMPLE (an inconsistent SIMPLEC had
+// hidden this behind extra dissipation); unweighted least squares for the pressure and
+// diffusion-correction gradients, with the weighted one kept for convection, gives
+// U 1.93 / 1.87 and p 1.74 / 1.73.
 #include "FlowTestSupport.hpp"
 
 #include <gtest/gtest.h>
