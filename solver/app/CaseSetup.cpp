@@ -250,7 +250,8 @@ std::unique_ptr<flow::IncompressibleFlow> makeFlow(const io::Deck& deck, const C
     const auto& s = c.flow;
     for (core::Label i = 0; i < m.nCells; ++i) {
         fl->U.cells[i] = U0;
-        fl->p.cells[i] = p0 / s.density - s.gravity.dot(m.C[i] - s.referencePoint);
+        // hydrostatic start: uniform p_rgh, so a fluid at rest stays at rest
+        fl->p.cells[i] = p0 / s.density;
     }
     if (init["field"].string() == "taylor_green") {
         // u = A (-cos kx sin ky, sin kx cos ky), p = -A^2/4 (cos 2kx + cos 2ky) (Taylor & Green

@@ -188,7 +188,9 @@ Schema makeDeckSchema() {
 
     const Schema initial = mapOf({
         withDefault("U", vec3("m/s"), "[0, 0, 0]", "Uniform initial velocity."),
-        withDefault("p", number("Pa"), "0", "Uniform initial pressure."),
+        withDefault(
+            "p", number("Pa"), "0",
+            "Initial static pressure at fluid.reference_point; the initial field is hydrostatic."),
         withDefault("field", oneOf({"none", "taylor_green"}), "none",
                     "Analytic initial field replacing U and p."),
         withDefault("wavenumber", number("1/m").gt(0), "1", "Wavenumber of the analytic field."),

@@ -63,3 +63,39 @@ TEST(RunControl, SigtermFinishesTheIterationWritesResultsAndExitsWith4) {
     for (const auto& e : fs::directory_iterator(dir))
         EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << e.path();
 }
+
+TEST(RunControl, HydrostaticStartStaysAtRest) {
+    // water at rest in a closed tank under the default gravity: the initial field is
+    // hydrostatic about fluid.reference_point, and SIMPLE keeps it there
+    const auto dir = scratch("hydrostatic");
+    writeFile(dir / "case.yaml",
+              R"(mesh: {type: box, min: [0, 0, -2], max: [1, 1, 0], cells: [4, 4, 8]}
+fluid: {density: 1000, kinematic_viscosity: 1e-6, reference_point: [0, 0, 0]}
+solver: {max_iterations: 20}
+initial: {p: 101325}
+boundary:
+  xmin: {type: wall}
+  xmax: {type: wall}
+  ymin: {type: wall}
+  ymax: {type: wall}
+  zmin: {type: wall}
+  zmax: {type: wall}
+output:
+  lines: [{name: depth, start: [0.5, 0.5, -2], end: [0.5, 0.5, 0], points: 9}]
+)");
+    const auto r = runFreerun("run " + (dir / "case.yaml").string());
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const auto t = freerun::io::readCsv(dir / "results" / "lines" / "depth.csv");
+    double umax = 0, perr = 0;
+    for (const auto& row : t.rows) {
+        const double z = row[t.column("z")];
+        const double exact = 101325 - 1000 * 9.81 * z;
+        perr = std::max(perr, std::abs(row[t.column("p")] - exact) / exact);
+        for (const char* c : {"Ux", "Uy", "Uz"}) umax = std::max(umax, std::abs(row[t.column(c)]));
+    }
+    std::printf("hydrostatic tank: max |U| = %.2e m/s, max relative p error = %.2e\n", umax, perr);
+    // round-off in p_rgh drives velocities of order eps p0/rho h / nu; anything physical
+    // would be a fraction of sqrt(g H) = 4.4 m/s (a uniform static start gives ~1e7 m/s)
+    EXPECT_LT(umax, 1e-7 * std::sqrt(9.81 * 2));
+    EXPECT_LT(perr, 1e-12);
+}
