@@ -39,6 +39,9 @@ case "$mode" in
   build) ;;
   test)
     cd "$build"
+    # ctest runs two tests at once on two cores: one OpenMP thread each (hypre and our
+    # kernels), so they do not oversubscribe; threading tests set their own counts
+    export OMP_NUM_THREADS="${OMP_NUM_THREADS:-1}"
     ctest -LE slow --output-on-failure -j "$(nproc)" --timeout 1200
     ;;
   run)

@@ -1,5 +1,7 @@
 #include "LinearSolver.hpp"
 
+#include "HypreAmg.hpp"
+
 #include <cmath>
 #include <numeric>
 
@@ -80,6 +82,11 @@ SolverStats solve(const LduMatrix& A, std::vector<double>& x, const std::vector<
     // a bad solver name.
     if (s.solver != "cg" && s.solver != "bicgstab" && s.solver != "gauss_seidel")
         throw SolverError("unknown linear solver '" + s.solver + "'");
+    if (s.preconditioner == "amg") {
+        if (s.solver == "gauss_seidel")
+            throw SolverError("preconditioner amg works with solver cg or bicgstab");
+        return solveHypreAmg(A, x, b, s);
+    }
     if (s.preconditioner != "ic" && s.preconditioner != "ilu" && s.preconditioner != "jacobi" &&
         s.preconditioner != "none")
         throw SolverError("unknown preconditioner '" + s.preconditioner + "'");

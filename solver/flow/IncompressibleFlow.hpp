@@ -36,7 +36,7 @@ struct FlowSettings {
     double alphaU = 0.7, alphaP = 0.3;
     int outerCorrectors = 1, innerCorrectors = 2, nonOrthCorrectors = 1;
     core::SolverSettings linearU{"bicgstab", "ilu", 1e-12, 0.01, 500};
-    core::SolverSettings linearP{"cg", "ic", 1e-12, 0.01, 1000};
+    core::SolverSettings linearP{"cg", "amg", 1e-12, 0.01, 1000};
     core::ConvectionScheme convection = core::ConvectionScheme::linearUpwind;
     core::GradientMethod gradient = core::GradientMethod::leastSquares;
     /// Gradient of the convection scheme's upwind reconstruction and TVD ratio.

@@ -144,18 +144,18 @@ Schema makeDeckSchema() {
                     "Extra pressure solves for the non-orthogonal correction."),
         withDefault("outer_tolerance", number().gt(0), "1e-6",
                     "PIMPLE outer loop exits when the residuals fall below this."),
-        section(
-            "linear",
-            mapOf({
-                section(
-                    "U",
-                    linearSolver({"bicgstab", "gauss_seidel"}, {"ilu", "jacobi", "none"}, "500"),
-                    "Momentum equations."),
-                section("p",
-                        linearSolver({"cg", "bicgstab"}, {"ic", "ilu", "jacobi", "none"}, "1000"),
-                        "Pressure equation."),
-            }),
-            "Linear solvers."),
+        section("linear",
+                mapOf({
+                    section("U",
+                            linearSolver({"bicgstab", "gauss_seidel"}, {"ilu", "jacobi", "none"},
+                                         "500"),
+                            "Momentum equations."),
+                    section("p",
+                            linearSolver({"cg", "bicgstab"}, {"amg", "ic", "ilu", "jacobi", "none"},
+                                         "1000"),
+                            "Pressure equation."),
+                }),
+                "Linear solvers."),
     });
 
     const Schema schemes = mapOf({

@@ -186,8 +186,12 @@ TEST(LinearSolvers, UnknownNamesThrow) {
     std::vector<double> x(static_cast<std::size_t>(P.m.nCells), 0.0);
     EXPECT_THROW(solve(P.M.A, x, P.M.source, settings("gmres", "none", 1e-8, 0, 10)), SolverError);
     for (const char* solver : {"cg", "bicgstab", "gauss_seidel"})
-        EXPECT_THROW(solve(P.M.A, x, P.M.source, settings(solver, "amg", 1e-8, 0, 10)), SolverError)
+        EXPECT_THROW(solve(P.M.A, x, P.M.source, settings(solver, "multigrid", 1e-8, 0, 10)),
+                     SolverError)
             << solver;
+    // hypre's AMG preconditions the Krylov solvers only
+    EXPECT_THROW(solve(P.M.A, x, P.M.source, settings("gauss_seidel", "amg", 1e-8, 0, 10)),
+                 SolverError);
 }
 
 TEST(LinearSolvers, ZeroDiagonalThrowsInsteadOfReturningNaN) {
