@@ -158,6 +158,7 @@ CaseSetup setupCase(const io::Deck& deck) {
             throw t["step"].error(std::to_string(f.dt), "a time step no larger than time.end");
     }
     c.writeEvery = root["output"]["write_interval"].integer();
+    c.checkpointInterval = root["output"]["checkpoint_interval"].integer();
 
     // ---- boundary conditions: every deck entry names a mesh patch, every patch has one
     const DeckNode bnd = root["boundary"];

@@ -33,6 +33,7 @@ struct CaseSetup {
     double tolerance = 1e-6;
     double endTime = 0, writeInterval = 0; ///< transient, s
     int writeEvery = 0;                    ///< steady: iterations between field writes
+    int checkpointInterval = 0; ///< iterations or steps between checkpoints (0 = at the end)
     std::vector<flow::ForceGroup> forces;
     std::vector<int> surfacePatches;
     std::vector<LineProbe> lines;

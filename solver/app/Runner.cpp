@@ -1,6 +1,9 @@
 #include "Runner.hpp"
 
+#include "Restart.hpp"
+
 #include "solver/core/Sampling.hpp"
+#include "solver/io/AtomicFile.hpp"
 #include "solver/io/Csv.hpp"
 #include "solver/io/Json.hpp"
 #include "solver/io/VtkWriter.hpp"
@@ -65,11 +68,44 @@ std::string firstBadCell(const flow::IncompressibleFlow& fl) {
     return "residuals (fields still finite)";
 }
 
+// A restart from a checkpoint older than the history (a periodic checkpoint of a run that was
+// killed later): drop the rows after it, so the continued history has each row once.
+void trimHistory(const fs::path& file, double last) {
+    if (!fs::exists(file)) return;
+    io::CsvTable t;
+    try {
+        t = io::readCsv(file);
+    } catch (const io::CsvError&) {
+        return; // the append below checks the header and reports a mismatch
+    }
+    bool later = false;
+    for (const auto& row : t.rows) later = later || row.at(0) > last;
+    if (!later) return;
+    io::writeAtomically(file, [&](const fs::path& tmp) {
+        io::CsvWriter w(tmp, t.columns);
+        for (const auto& row : t.rows)
+            if (row.at(0) <= last) w.row(row);
+    });
+}
+
 class Outputs {
 public:
-    Outputs(const CaseSetup& c, const flow::IncompressibleFlow& fl)
+    /// `restartIteration` (iteration or step of the checkpoint, < 0 for a fresh run) and
+    /// `restartTime`: continue the histories and the .pvd series instead of starting over.
+    Outputs(const CaseSetup& c, const flow::IncompressibleFlow& fl, int restartIteration,
+            double restartTime)
         : c_(c), fl_(fl), fields_(c.outputDirectory, "fields"),
           surfaces_(c.outputDirectory, "surfaces"), locator_(*c.mesh) {
+        const bool restart = restartIteration >= 0;
+        // residuals.csv is by iteration or step, forces.csv and the series by iteration or time
+        const double restartAt = c.transient ? restartTime : double(restartIteration);
+        const auto mode = restart ? io::CsvWriter::Mode::append : io::CsvWriter::Mode::truncate;
+        if (restart) {
+            fields_.resume(restartAt);
+            surfaces_.resume(restartAt);
+            trimHistory(c.outputDirectory / "residuals.csv", restartIteration);
+            trimHistory(c.outputDirectory / "forces.csv", restartAt);
+        }
         const std::vector<std::string> rc =
             c.transient
                 ? std::vector<std::string>{"step",       "time",         "Ux",
@@ -77,14 +113,14 @@ public:
                                            "continuity", "iterations_U", "iterations_p"}
                 : std::vector<std::string>{"iteration",  "Ux",           "Uy",          "Uz", "p",
                                            "continuity", "iterations_U", "iterations_p"};
-        residuals_ = std::make_unique<io::CsvWriter>(c.outputDirectory / "residuals.csv", rc);
+        residuals_ = std::make_unique<io::CsvWriter>(c.outputDirectory / "residuals.csv", rc, mode);
         if (!c.forces.empty()) {
             std::vector<std::string> cols{c.transient ? "time" : "iteration"};
             for (const auto& g : c.forces)
                 for (const char* part : {"Fx", "Fy", "Fz", "Fpx", "Fpy", "Fpz", "Fvx", "Fvy", "Fvz",
                                          "Mx", "My", "Mz", "Cx", "Cy", "Cz"})
                     cols.push_back(g.name + "_" + part);
-            forces_ = std::make_unique<io::CsvWriter>(c.outputDirectory / "forces.csv", cols);
+            forces_ = std::make_unique<io::CsvWriter>(c.outputDirectory / "forces.csv", cols, mode);
         }
     }
 
@@ -173,18 +209,21 @@ private:
 
 } // namespace
 
-RunResult runCase(const io::Deck& deck, CaseSetup& c, int threads, std::ostream& out, bool tty) {
+RunResult runCase(const io::Deck& deck, CaseSetup& c, int threads, std::ostream& out, bool tty,
+                  const io::CheckpointData* restart) {
     const auto t0 = Clock::now();
     auto fl = makeFlow(deck, c);
+    RunLoopState loop;
+    if (restart) loop = applyCheckpoint(*restart, *fl);
     fs::create_directories(c.outputDirectory);
-    Outputs outputs(c, *fl);
-    const double energy0 = kineticEnergy(*fl);
+    Outputs outputs(c, *fl, restart ? loop.iteration : -1, fl->time());
+    const double energy0 = restart ? loop.kineticEnergyInitial : kineticEnergy(*fl);
 
     RunResult result;
     flow::Residuals r;
-    int it = 0, written = 0;
+    int it = loop.iteration, written = loop.fieldWriteIndex;
     double lastPrint = -1;
-    double firstMax = -1;
+    double firstMax = restart ? loop.firstResidual : -1;
     std::vector<Vec3> goodU = fl->U.cells;
     std::vector<double> goodP = fl->p.cells;
     auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
@@ -229,7 +268,23 @@ RunResult runCase(const io::Deck& deck, CaseSetup& c, int threads, std::ostream&
     std::string where;
     const int maxIt = c.transient ? std::numeric_limits<int>::max() : c.maxIterations;
     double nextWrite = c.writeInterval;
-    for (it = 1; it <= maxIt; ++it) {
+    const double eps = 1e-9 * c.flow.dt;
+    if (restart && c.transient) {
+        nextWrite = loop.nextWriteTime;
+        // a deck whose write interval changed since the checkpoint: the next write after now
+        if (c.writeInterval > 0)
+            while (nextWrite < fl->time() + eps) nextWrite += c.writeInterval;
+    }
+    const fs::path checkpointFile = c.outputDirectory / "checkpoint.h5";
+    auto checkpoint = [&](int iteration) {
+        const RunLoopState s{iteration, written, nextWrite, firstMax, energy0};
+        io::writeCheckpoint(checkpointFile, makeCheckpoint(*fl, c, s));
+    };
+    const int firstIt = loop.iteration + 1;
+    if (c.transient && fl->time() >= c.endTime - eps) result = {0, "completed"};
+    int lastStarted = firstIt - 1;
+    for (it = firstIt; it <= maxIt && result.status.empty(); ++it) {
+        lastStarted = it;
         std::string solverFailure;
         try {
             r = c.transient ? fl->step() : fl->iterate();
@@ -285,18 +340,21 @@ RunResult runCase(const io::Deck& deck, CaseSetup& c, int threads, std::ostream&
             }
             if (c.writeEvery > 0 && it % c.writeEvery == 0) outputs.fields(it, ++written);
         }
+        if (c.checkpointInterval > 0 && it % c.checkpointInterval == 0) checkpoint(it);
         if (interruptRequested) {
             result = {4, "interrupted"};
             break;
         }
     }
     if (result.status.empty()) result = {0, "max_iterations"};
-    if (it > maxIt) it = maxIt;
+    it = lastStarted; // the loop may have run out (it = maxIt + 1) or never started
     progress(true);
     if (tty) out << "\n";
 
     outputs.fields(c.transient ? fl->time() : it, ++written);
     outputs.lines();
+    // the end state, to continue from (not after divergence: the last periodic one stays)
+    if (result.exitCode != 3) checkpoint(it);
 
     io::Json s = io::Json::object();
     s["case"] = c.name;

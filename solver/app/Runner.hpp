@@ -5,6 +5,8 @@
 
 #include "CaseSetup.hpp"
 
+#include "solver/io/Checkpoint.hpp"
+
 #include <atomic>
 #include <iosfwd>
 
@@ -18,7 +20,11 @@ struct RunResult {
 /// Set by the signal handler; the loop finishes the iteration, writes results, exits 4.
 extern std::atomic<bool> interruptRequested;
 
+/// Runs the case; with `restart` (a checkpoint accepted by loadCheckpoint) it continues
+/// from there: iteration/step count, histories appended, .pvd series resumed. Writes
+/// checkpoint.h5 every setup.checkpointInterval iterations and at the end (not after
+/// divergence).
 RunResult runCase(const io::Deck& deck, CaseSetup& setup, int threads, std::ostream& progress,
-                  bool progressIsTty);
+                  bool progressIsTty, const io::CheckpointData* restart = nullptr);
 
 } // namespace freerun::app

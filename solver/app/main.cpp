@@ -3,6 +3,7 @@
 // 4 interrupted.
 
 #include "CaseSetup.hpp"
+#include "Restart.hpp"
 #include "Runner.hpp"
 
 #include "mesh/Quality.hpp"
@@ -25,7 +26,7 @@ namespace {
 const char* kUsage = R"(freerun: incompressible RANS flow and 6-DOF motion of underwater vehicles
 
 usage:
-  freerun run   CASE.yaml [--threads T] [--set key.path=value ...]
+  freerun run   CASE.yaml [--threads T] [--set key.path=value ...] [--restart FILE]
   freerun check CASE.yaml [--set key.path=value ...]
   freerun mesh  CASE.yaml [--set key.path=value ...] [--openfoam DIR]
   freerun deck-reference          print the deck reference (docs/deck-reference.md)
@@ -34,7 +35,7 @@ usage:
 commands:
   run     validate the deck and the mesh, solve, and write results to output.directory
           (default: results/ next to the deck): summary.json, residuals.csv, forces.csv,
-          fields.pvd (+.vtu), surfaces.pvd (+.vtp), lines/*.csv
+          fields.pvd (+.vtu), surfaces.pvd (+.vtp), lines/*.csv, checkpoint.h5
   check   validate the deck and the mesh and print the resolved settings; writes nothing
   mesh    build or read the mesh, print a quality report (checkMesh-like) and write
           mesh.vtu (with non-orthogonality and skewness) to the output directory;
@@ -44,6 +45,13 @@ options:
   --set key.path=value   override a deck value (repeatable), type-checked like the deck,
                          e.g. --set fluid.kinematic_viscosity=1e-3 --set mesh.cells=[64,64,1]
   --threads T            OpenMP threads (default: OMP_NUM_THREADS or all cores)
+  --restart FILE         (run) continue from a checkpoint.h5 written by an earlier run of
+                         this case on the same mesh and in the same mode (steady/transient):
+                         the iteration/step count continues, residuals.csv and forces.csv
+                         are appended to and fields.pvd goes on. Checkpoints are written at
+                         the end of every run, when interrupted (Ctrl-C, SIGTERM) and every
+                         output.checkpoint_interval iterations or steps. The rest of the
+                         deck may change (e.g. solver.max_iterations, time.end).
 
 exit codes: 0 success, 2 bad input (deck, mesh, options), 3 diverged, 4 interrupted
 )";
@@ -54,6 +62,7 @@ struct Args {
     std::vector<std::string> overrides;
     int threads = 0;
     std::string openfoamDir;
+    std::string restart;
 };
 
 struct UsageError : std::runtime_error {
@@ -88,7 +97,9 @@ Args parse(int argc, char** argv) {
             if (!end || *end || n < 1 || n > 4096)
                 throw UsageError("--threads: found '" + t + "', expected a whole number >= 1");
             a.threads = static_cast<int>(n);
-        } else if (s == "--openfoam")
+        } else if (s == "--restart")
+            a.restart = value("--restart");
+        else if (s == "--openfoam")
             a.openfoamDir = value("--openfoam");
         else if (!s.empty() && s[0] == '-')
             throw UsageError("unknown option '" + s + "'");
@@ -109,6 +120,8 @@ void onSignal(int) {
 int runCommand(const Args& a) {
     using namespace freerun;
     if (a.deck.empty()) throw UsageError("'" + a.command + "' needs a case deck (CASE.yaml)");
+    if (!a.restart.empty() && a.command != "run")
+        throw UsageError("--restart is an option of 'run' only");
     const io::Deck deck = io::Deck::load(a.deck, a.overrides);
     if (a.command == "mesh") {
         auto m = app::buildMesh(deck);
@@ -134,13 +147,23 @@ int runCommand(const Args& a) {
         std::cout << "# deck OK\n";
         return 0;
     }
+    std::optional<io::CheckpointData> restart;
+    if (!a.restart.empty()) {
+        restart = app::loadCheckpoint(a.restart, setup);
+    }
     if (a.threads > 0) omp_set_num_threads(a.threads);
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);
     std::cout << "freerun: case " << setup.name << ", " << setup.mesh->nCells << " cells, "
               << (setup.transient ? "transient" : "steady") << ", results in "
               << setup.outputDirectory.string() << "\n";
-    const auto r = app::runCase(deck, setup, omp_get_max_threads(), std::cout, isatty(1));
+    if (restart)
+        std::cout << "freerun: restarting from " << a.restart << " after "
+                  << (setup.transient ? "step " : "iteration ") << restart->iteration
+                  << (setup.transient ? ", t = " + std::to_string(restart->time) + " s" : "")
+                  << "\n";
+    const auto r = app::runCase(deck, setup, omp_get_max_threads(), std::cout, isatty(1),
+                                restart ? &*restart : nullptr);
     std::cout << "freerun: " << r.status << "\n";
     return r.exitCode;
 }
@@ -171,6 +194,9 @@ int main(int argc, char** argv) {
         return 2;
     } catch (const io::DeckError& e) {
         std::cerr << "freerun: error: " << e.what() << "\n";
+        return 2;
+    } catch (const io::CheckpointError& e) {
+        std::cerr << "freerun: restart error: " << e.what() << "\n";
         return 2;
     } catch (const mesh::MeshError& e) {
         std::cerr << "freerun: mesh error: " << e.what() << "\n";

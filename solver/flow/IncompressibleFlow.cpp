@@ -76,6 +76,84 @@ void IncompressibleFlow::initialise() {
     phiOld_ = phiOldOld_ = phi;
 }
 
+namespace {
+template <class T> std::vector<T> patchValues(const VolField<T>& f) {
+    const Mesh& m = f.mesh();
+    std::vector<T> v(f.boundary.size(), zero<T>());
+    for (std::size_t pi = 0; pi < m.patches.size(); ++pi) {
+        const auto& vals = f.patches[pi].value;
+        const auto start = static_cast<std::size_t>(m.patches[pi].start - m.nInternalFaces());
+        for (std::size_t i = 0; i < vals.size(); ++i) v[start + i] = vals[i];
+    }
+    return v;
+}
+template <class T> void setPatchValues(VolField<T>& f, const std::vector<T>& v) {
+    const Mesh& m = f.mesh();
+    for (std::size_t pi = 0; pi < m.patches.size(); ++pi) {
+        auto& vals = f.patches[pi].value;
+        const auto start = static_cast<std::size_t>(m.patches[pi].start - m.nInternalFaces());
+        for (std::size_t i = 0; i < vals.size(); ++i) vals[i] = v[start + i];
+    }
+}
+template <class T> void requireSize(const std::vector<T>& v, std::size_t n, const char* what) {
+    if (v.size() != n)
+        throw std::invalid_argument(std::string("flow state: ") + what + " has " +
+                                    std::to_string(v.size()) + " values, expected " +
+                                    std::to_string(n));
+}
+} // namespace
+
+FlowState IncompressibleFlow::state() const {
+    FlowState st;
+    st.U = U.cells;
+    st.Uboundary = U.boundary;
+    st.UpatchValues = patchValues(U);
+    st.Uold = Uold_;
+    st.UoldOld = UoldOld_;
+    st.p = p.cells;
+    st.pboundary = p.boundary;
+    st.ppatchValues = patchValues(p);
+    st.phi = phi;
+    st.phiOld = phiOld_;
+    st.phiOldOld = phiOldOld_;
+    st.gradP = gradP_;
+    st.time = time_;
+    st.steps = steps_;
+    return st;
+}
+
+void IncompressibleFlow::setState(const FlowState& st) {
+    const auto nc = static_cast<std::size_t>(mesh_.nCells);
+    const auto nf = static_cast<std::size_t>(mesh_.nFaces());
+    const std::size_t nb = U.boundary.size();
+    requireSize(st.U, nc, "U");
+    requireSize(st.Uold, nc, "U old");
+    requireSize(st.UoldOld, nc, "U old-old");
+    requireSize(st.p, nc, "p");
+    requireSize(st.Uboundary, nb, "U boundary");
+    requireSize(st.UpatchValues, nb, "U patch values");
+    requireSize(st.pboundary, nb, "p boundary");
+    requireSize(st.ppatchValues, nb, "p patch values");
+    requireSize(st.phi, nf, "phi");
+    requireSize(st.phiOld, nf, "phi old");
+    requireSize(st.phiOldOld, nf, "phi old-old");
+    if (!st.gradP.empty()) requireSize(st.gradP, nc, "grad p");
+    U.cells = st.U;
+    U.boundary = st.Uboundary;
+    setPatchValues(U, st.UpatchValues);
+    Uold_ = st.Uold;
+    UoldOld_ = st.UoldOld;
+    p.cells = st.p;
+    p.boundary = st.pboundary;
+    setPatchValues(p, st.ppatchValues);
+    phi = st.phi;
+    phiOld_ = st.phiOld;
+    phiOldOld_ = st.phiOldOld;
+    gradP_ = st.gradP;
+    time_ = st.time;
+    steps_ = st.steps;
+}
+
 std::vector<double> IncompressibleFlow::staticPressureCells() const {
     std::vector<double> ps(p.cells.size());
     for (std::size_t c = 0; c < ps.size(); ++c)

@@ -54,6 +54,20 @@ struct Residuals {
     double max() const;
 };
 
+/// Everything that carries from one iteration or time step to the next (checkpoint and
+/// restart): with it, the next iterate()/step() is the same as in the run that saved it.
+/// Boundary values are per boundary face (index f - nInternalFaces); patch values are the
+/// fixed values of every patch's condition laid out the same way (inletOutlet ones change
+/// during a run).
+struct FlowState {
+    std::vector<Vec3> U, Uboundary, UpatchValues, Uold, UoldOld;
+    std::vector<double> p, pboundary, ppatchValues;
+    std::vector<double> phi, phiOld, phiOldOld;
+    std::vector<Vec3> gradP; ///< lagged pressure gradient (boundary extrapolation); may be empty
+    double time = 0;
+    int steps = 0;
+};
+
 class IncompressibleFlow {
 public:
     IncompressibleFlow(const Mesh& mesh, FlowSettings settings);
@@ -77,6 +91,12 @@ public:
     Residuals step();
     double time() const { return time_; }
     int stepCount() const { return steps_; }
+
+    /// The state a restart needs (see FlowState).
+    FlowState state() const;
+    /// Restores a state taken from a flow on the same mesh; throws std::invalid_argument if
+    /// an array has the wrong size.
+    void setState(const FlowState& s);
 
     /// Static pressure in Pa at cells and boundary faces (p_rgh plus hydrostatics).
     std::vector<double> staticPressureCells() const;

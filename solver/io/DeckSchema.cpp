@@ -247,6 +247,10 @@ Schema makeDeckSchema() {
         withDefault("directory", text(), "results", "Results folder, relative to the deck."),
         withDefault("write_interval", integer().ge(0), "0",
                     "Steady: iterations between field writes (0 = final only)."),
+        withDefault("checkpoint_interval", integer().ge(0), "0",
+                    "Iterations (steady) or time steps (transient) between writes of "
+                    "checkpoint.h5 (0 = only at the end and when interrupted); restart with "
+                    "`freerun run CASE.yaml --restart results/checkpoint.h5`."),
         withDefault("surfaces", listOf(text()), "[]",
                     "Patches written as surfaces (empty = all wall patches)."),
         section("lines", listOf(line),

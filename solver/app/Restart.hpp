@@ -1,0 +1,35 @@
+#pragma once
+// Checkpoint and restart of `freerun run` (--restart FILE, output.checkpoint_interval):
+// between the solver's FlowState plus the run loop's counters and io::CheckpointData.
+
+#include "CaseSetup.hpp"
+
+#include "solver/io/Checkpoint.hpp"
+
+#include <filesystem>
+
+namespace freerun::app {
+
+/// What the run loop carries between iterations besides the flow state.
+struct RunLoopState {
+    int iteration = 0;         ///< iterations (steady) or steps (transient) done
+    int fieldWriteIndex = 0;   ///< index of the last fields_<i>.vtu written
+    double nextWriteTime = 0;  ///< transient: time of the next field write
+    double firstResidual = -1; ///< first iteration's max residual (divergence detection)
+    double kineticEnergyInitial = 0;
+};
+
+io::CheckpointData makeCheckpoint(const flow::IncompressibleFlow& flow, const CaseSetup& c,
+                                  const RunLoopState& loop);
+
+/// Reads `file` and checks it fits the case: the same mesh and the same steady/transient
+/// mode. Throws io::CheckpointError naming the file and the mismatch (exit code 2).
+io::CheckpointData loadCheckpoint(const std::filesystem::path& file, const CaseSetup& c);
+
+/// Restores the flow state of a checkpoint that loadCheckpoint accepted.
+RunLoopState applyCheckpoint(const io::CheckpointData& data, flow::IncompressibleFlow& flow);
+
+/// The flow state stored in a checkpoint (for comparisons in tests and tools).
+flow::FlowState flowState(const io::CheckpointData& data);
+
+} // namespace freerun::app
