@@ -15,6 +15,7 @@
 #include <iomanip>
 #include <ostream>
 #include <sstream>
+#include <stdexcept>
 
 namespace freerun::app {
 
@@ -278,7 +279,12 @@ RunResult runCase(const io::Deck& deck, CaseSetup& c, int threads, std::ostream&
     const fs::path checkpointFile = c.outputDirectory / "checkpoint.h5";
     auto checkpoint = [&](int iteration) {
         const RunLoopState s{iteration, written, nextWrite, firstMax, energy0};
-        io::writeCheckpoint(checkpointFile, makeCheckpoint(*fl, c, s));
+        try {
+            io::writeCheckpoint(checkpointFile, makeCheckpoint(*fl, c, s));
+        } catch (const io::CheckpointError& e) {
+            // an output failure (disk full, permissions), not bad input: not exit code 2
+            throw std::runtime_error(e.what());
+        }
     };
     const int firstIt = loop.iteration + 1;
     if (c.transient && fl->time() >= c.endTime - eps) result = {0, "completed"};
