@@ -8,8 +8,11 @@
 //                     algorithm, time, step, iteration, field_write_index, next_write_time,
 //                     first_residual, kinetic_energy_initial
 //   /mesh             attributes: cells, faces, internal_faces, points, checksum
-//   /data/<name>      float64 datasets, shape [n] or [n, 3] (e.g. U/cells [cells, 3],
-//                     phi [faces], U/boundary [faces - internal_faces, 3])
+//   /data/<name>      float64 datasets, shape [n] or [n, 3], indexed by global cell id
+//                     (U_cells, U_old, U_old_old, p_cells, grad_p), global face id (phi,
+//                     phi_old, phi_old_old) or boundary face id = face id - internal_faces
+//                     (U_boundary, U_patch_values, p_boundary, p_patch_values); the names
+//                     and their meaning are app::makeCheckpoint's, this file stores any.
 // Written to a temporary name and renamed (io::writeAtomically).
 
 #include "mesh/Mesh.hpp"
