@@ -148,6 +148,35 @@ void Mesh::computeGeometry() {
         delta[f] = cn - co;
     }
     for (Label f = ni; f < nf; ++f) delta[f] = Cf[f] - C[owner[f]];
+    computeCellFaces();
+}
+
+void Mesh::computeCellFaces() {
+    const Label nf = nFaces();
+    const Label ni = nInternalFaces();
+    // counting sort of (cell, face) pairs; visiting faces in increasing order keeps each
+    // cell's list increasing
+    cellFaceOffsets.assign(static_cast<std::size_t>(nCells) + 1, 0);
+    for (Label f = 0; f < nf; ++f) ++cellFaceOffsets[owner[f] + 1];
+    for (Label f = 0; f < ni; ++f) ++cellFaceOffsets[neighbour[f] + 1];
+    for (Label c = 0; c < nCells; ++c) cellFaceOffsets[c + 1] += cellFaceOffsets[c];
+    cellFaces.assign(static_cast<std::size_t>(cellFaceOffsets[nCells]), 0);
+    cellFaceSign.assign(cellFaces.size(), 0);
+    std::vector<Label> next(cellFaceOffsets.begin(), cellFaceOffsets.end() - 1);
+    for (Label f = 0; f < nf; ++f) {
+        const Label ko = next[owner[f]]++;
+        cellFaces[ko] = f;
+        cellFaceSign[ko] = 1;
+        if (f < ni) {
+            const Label kn = next[neighbour[f]]++;
+            cellFaces[kn] = f;
+            cellFaceSign[kn] = -1;
+        }
+    }
+    boundaryFacePatch.assign(static_cast<std::size_t>(nf - ni), -1);
+    for (std::size_t p = 0; p < patches.size(); ++p)
+        for (Label f = patches[p].start; f < patches[p].start + patches[p].size; ++f)
+            boundaryFacePatch[f - ni] = static_cast<Label>(p);
 }
 
 double Mesh::totalVolume() const {

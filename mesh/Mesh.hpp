@@ -79,6 +79,17 @@ public:
     std::vector<Vec3> delta;    ///< owner centre to neighbour centre (internal), to Cf (boundary)
     std::vector<Vec3> neighbourShift; ///< per internal face: add to C[neighbour] (periodic image)
 
+    // ---- cell-to-face addressing (computeGeometry)
+    // Kernels loop over faces writing one value per face, then over cells gathering their
+    // faces' values (DESIGN.md "Performance rules"): both loops thread without atomics, and
+    // each cell sums in the order of this list (increasing face id: internal faces first,
+    // then its boundary faces), whatever the number of threads.
+    std::vector<Label> cellFaceOffsets{0}; ///< size nCells+1: cell c's faces are
+                                           ///< cellFaces[cellFaceOffsets[c] .. [c+1])
+    std::vector<Label> cellFaces;          ///< face ids, increasing per cell
+    std::vector<std::int8_t> cellFaceSign; ///< +1 if the cell owns the face (Sf points out)
+    std::vector<Label> boundaryFacePatch;  ///< patch index per boundary face (f - nInternal)
+
     Label nFaces() const { return static_cast<Label>(owner.size()); }
     Label nInternalFaces() const { return static_cast<Label>(neighbour.size()); }
     std::span<const Label> face(Label f) const {
@@ -90,8 +101,15 @@ public:
     /// Which patch a boundary face belongs to.
     int patchOfFace(Label f) const;
 
-    /// Face centres/areas, cell centres/volumes, weights, deltas.
+    std::span<const Label> cellFaceRange(Label c) const {
+        return {cellFaces.data() + cellFaceOffsets[c],
+                static_cast<std::size_t>(cellFaceOffsets[c + 1] - cellFaceOffsets[c])};
+    }
+
+    /// Face centres/areas, cell centres/volumes, weights, deltas, cell-to-face addressing.
     void computeGeometry();
+    /// The cell-to-face addressing alone (called by computeGeometry).
+    void computeCellFaces();
     /// Topology consistency (sizes, ranges, ordering, closed cells); throws MeshError.
     void checkTopology() const;
     double totalVolume() const;

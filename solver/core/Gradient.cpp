@@ -1,5 +1,7 @@
 #include "Gradient.hpp"
 
+#include "Threading.hpp"
+
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
@@ -69,112 +71,132 @@ inline void project(Mat3& g, const Vec3& n) {
 }
 } // namespace
 
+// Both gradients are cell gathers over Mesh::cellFaces: each cell sums its faces'
+// contributions in increasing face order, so the result does not depend on the number of
+// threads. The face values (the interpolated value of Gauss, the weighted difference of
+// least squares) cost less than a face array would in memory traffic, so each side of an
+// internal face recomputes them, from the same operands in the same order: both sides see
+// bit-identical face values.
 template <class T>
 std::vector<typename GradType<T>::type> GradientScheme::operator()(const VolField<T>& fld) const {
     using G = typename GradType<T>::type;
     const Mesh& m = *mesh_;
-    std::vector<G> g(static_cast<std::size_t>(m.nCells), G::Zero());
+    const Label nc = m.nCells;
+    const Label ni = m.nInternalFaces();
+    std::vector<G> g(static_cast<std::size_t>(nc));
     const auto& x = fld.cells;
+    const bool project2D = emptyNormal_.squaredNorm() > 0;
+    auto emptyFace = [&](Label f) {
+        return m.patches[static_cast<std::size_t>(m.boundaryFacePatch[f - ni])].type ==
+               mesh::PatchType::empty;
+    };
     if (method_ == GradientMethod::gauss) {
-        for (Label f = 0; f < m.nInternalFaces(); ++f) {
-            const double w = m.weight[f];
-            const T xf = w * x[m.owner[f]] + (1 - w) * x[m.neighbour[f]];
-            const G flux = outer(m.Sf[f], xf);
-            g[m.owner[f]] += flux;
-            g[m.neighbour[f]] -= flux;
+#pragma omp parallel for schedule(static) if (nc > minParallelLoop())
+        for (Label c = 0; c < nc; ++c) {
+            G acc = G::Zero();
+            forEachCellFace(m, c, [&](Label f, bool owned) {
+                if (f < ni) {
+                    const double w = m.weight[f];
+                    const T xf = w * x[m.owner[f]] + (1 - w) * x[m.neighbour[f]];
+                    const G flux = outer(m.Sf[f], xf);
+                    if (owned)
+                        acc += flux;
+                    else
+                        acc -= flux;
+                } else if (!emptyFace(f)) {
+                    acc += outer(m.Sf[f], fld.bface(f));
+                }
+            });
+            acc /= m.V[c];
+            if (project2D) project(acc, emptyNormal_);
+            g[c] = acc;
         }
-        for (const auto& p : m.patches) {
-            if (p.type == mesh::PatchType::empty) continue;
-            for (Label f = p.start; f < p.start + p.size; ++f)
-                g[m.owner[f]] += outer(m.Sf[f], fld.bface(f));
-        }
-        for (Label c = 0; c < m.nCells; ++c) g[c] /= m.V[c];
     } else {
         const bool weighted = method_ == GradientMethod::leastSquaresWeighted;
-        for (Label f = 0; f < m.nInternalFaces(); ++f) {
-            const Vec3& d = m.delta[f];
-            const G r = outer(Vec3(weighted ? Vec3(d / d.squaredNorm()) : d),
-                              T(x[m.neighbour[f]] - x[m.owner[f]]));
-            g[m.owner[f]] += r;
-            g[m.neighbour[f]] += r;
-        }
-        for (const auto& p : m.patches) {
-            if (p.type == mesh::PatchType::empty) continue;
-            for (Label f = p.start; f < p.start + p.size; ++f) {
+#pragma omp parallel for schedule(static) if (nc > minParallelLoop())
+        for (Label c = 0; c < nc; ++c) {
+            G acc = G::Zero();
+            forEachCellFace(m, c, [&](Label f, bool) {
                 const Vec3& d = m.delta[f];
-                g[m.owner[f]] += outer(Vec3(weighted ? Vec3(d / d.squaredNorm()) : d),
-                                       T(fld.bface(f) - x[m.owner[f]]));
-            }
+                if (f < ni) {
+                    // the same r for owner and neighbour: d and the difference both flip
+                    const G r = outer(Vec3(weighted ? Vec3(d / d.squaredNorm()) : d),
+                                      T(x[m.neighbour[f]] - x[m.owner[f]]));
+                    acc += r;
+                } else if (!emptyFace(f)) {
+                    acc += outer(Vec3(weighted ? Vec3(d / d.squaredNorm()) : d),
+                                 T(fld.bface(f) - x[c]));
+                }
+            });
+            G gc = (lsInverse_[c] * acc).eval();
+            if (project2D) project(gc, emptyNormal_);
+            g[c] = gc;
         }
-        for (Label c = 0; c < m.nCells; ++c) g[c] = (lsInverse_[c] * g[c]).eval();
     }
-    if (emptyNormal_.squaredNorm() > 0)
-        for (auto& gc : g) project(gc, emptyNormal_);
     if (limiter_ != GradientLimiter::none) limit(fld, g);
     return g;
 }
 
 // Limiters scale each component's gradient so the reconstruction at face centres stays
-// within the min/max of the cell and its neighbours.
+// within the min/max of the cell and its neighbours. One cell gather: the bounds, then the
+// factor over the cell's faces, then the scaling of the cell's own gradient (min and max are
+// exact, so the result is independent of any order).
 template <class T>
 void GradientScheme::limit(const VolField<T>& fld,
                            std::vector<typename GradType<T>::type>& g) const {
     const Mesh& m = *mesh_;
     constexpr int nc = Components<T>::n;
-    const std::size_t n = static_cast<std::size_t>(m.nCells);
-    std::vector<T> lo = fld.cells, hi = fld.cells;
-    auto widen = [&](std::size_t c, const T& v) {
-        for (int k = 0; k < nc; ++k) {
-            Components<T>::get(lo[c], k) =
-                std::min(Components<T>::get(lo[c], k), Components<T>::get(v, k));
-            Components<T>::get(hi[c], k) =
-                std::max(Components<T>::get(hi[c], k), Components<T>::get(v, k));
-        }
-    };
-    for (Label f = 0; f < m.nInternalFaces(); ++f) {
-        widen(m.owner[f], fld.cells[m.neighbour[f]]);
-        widen(m.neighbour[f], fld.cells[m.owner[f]]);
-    }
-    for (Label f = m.nInternalFaces(); f < m.nFaces(); ++f) widen(m.owner[f], fld.bface(f));
-    std::vector<T> lim(n, T(zero<T>()));
-    for (auto& l : lim)
-        for (int k = 0; k < nc; ++k) Components<T>::get(l, k) = 1.0;
-    auto apply = [&](Label c, const Vec3& r) {
-        const T dv = dotGrad(r, g[c]);
-        for (int k = 0; k < nc; ++k) {
-            const double d2 = Components<T>::get(dv, k);
-            const double pc = Components<T>::get(fld.cells[c], k);
-            const double dmax = Components<T>::get(hi[c], k) - pc;
-            const double dmin = Components<T>::get(lo[c], k) - pc;
-            double phi = 1.0;
-            if (limiter_ == GradientLimiter::barthJespersen) {
-                if (d2 > 1e-300)
-                    phi = std::min(1.0, dmax / d2);
-                else if (d2 < -1e-300)
-                    phi = std::min(1.0, dmin / d2);
-            } else {
-                // Venkatakrishnan with eps^2 = (K h)^3, K = 1 (Venkatakrishnan 1995)
-                const double eps2 = std::pow(std::cbrt(m.V[c]), 3);
-                const double d1 = d2 > 0 ? dmax : dmin;
-                if (std::abs(d2) > 1e-300)
-                    phi =
-                        ((d1 * d1 + eps2) + 2 * d2 * d1) / (d1 * d1 + 2 * d2 * d2 + d1 * d2 + eps2);
-                phi = std::min(phi, 1.0);
+    const Label ncell = m.nCells;
+    const Label ni = m.nInternalFaces();
+    const auto& x = fld.cells;
+    const bool bj = limiter_ == GradientLimiter::barthJespersen;
+#pragma omp parallel for schedule(static) if (ncell > minParallelLoop())
+    for (Label c = 0; c < ncell; ++c) {
+        T lo = x[c], hi = x[c];
+        forEachCellFace(m, c, [&](Label f, bool owned) {
+            const T& v = f >= ni ? fld.bface(f) : x[owned ? m.neighbour[f] : m.owner[f]];
+            for (int k = 0; k < nc; ++k) {
+                Components<T>::get(lo, k) =
+                    std::min(Components<T>::get(lo, k), Components<T>::get(v, k));
+                Components<T>::get(hi, k) =
+                    std::max(Components<T>::get(hi, k), Components<T>::get(v, k));
             }
-            double& l = Components<T>::get(lim[c], k);
-            l = std::min(l, std::max(phi, 0.0));
-        }
-    };
-    for (Label f = 0; f < m.nFaces(); ++f) {
-        apply(m.owner[f], Vec3(m.Cf[f] - m.C[m.owner[f]]));
-        if (f < m.nInternalFaces())
-            apply(m.neighbour[f], Vec3(m.Cf[f] - m.neighbourShift[f] - m.C[m.neighbour[f]]));
-    }
-    for (std::size_t c = 0; c < n; ++c) {
+        });
+        T lim = zero<T>();
+        for (int k = 0; k < nc; ++k) Components<T>::get(lim, k) = 1.0;
+        // Venkatakrishnan with eps^2 = (K h)^3, K = 1 (Venkatakrishnan 1995)
+        const double eps2 = bj ? 0.0 : std::pow(std::cbrt(m.V[c]), 3);
+        const auto& gc = g[c];
+        forEachCellFace(m, c, [&](Label f, bool owned) {
+            const Vec3 r =
+                owned ? Vec3(m.Cf[f] - m.C[c]) : Vec3(m.Cf[f] - m.neighbourShift[f] - m.C[c]);
+            const T dv = dotGrad(r, gc);
+            for (int k = 0; k < nc; ++k) {
+                const double d2 = Components<T>::get(dv, k);
+                const double pc = Components<T>::get(x[c], k);
+                const double dmax = Components<T>::get(hi, k) - pc;
+                const double dmin = Components<T>::get(lo, k) - pc;
+                double phi = 1.0;
+                if (bj) {
+                    if (d2 > 1e-300)
+                        phi = std::min(1.0, dmax / d2);
+                    else if (d2 < -1e-300)
+                        phi = std::min(1.0, dmin / d2);
+                } else {
+                    const double d1 = d2 > 0 ? dmax : dmin;
+                    if (std::abs(d2) > 1e-300)
+                        phi = ((d1 * d1 + eps2) + 2 * d2 * d1) /
+                              (d1 * d1 + 2 * d2 * d2 + d1 * d2 + eps2);
+                    phi = std::min(phi, 1.0);
+                }
+                double& l = Components<T>::get(lim, k);
+                l = std::min(l, std::max(phi, 0.0));
+            }
+        });
         if constexpr (nc == 1)
-            g[c] *= lim[c];
+            g[c] *= lim;
         else
-            for (int k = 0; k < 3; ++k) g[c].col(k) *= lim[c][k];
+            for (int k = 0; k < 3; ++k) g[c].col(k) *= lim[k];
     }
 }
 

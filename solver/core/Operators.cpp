@@ -1,5 +1,7 @@
 #include "Operators.hpp"
 
+#include "Threading.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -23,38 +25,60 @@ TimeScheme timeSchemeFromString(const std::string& s) {
 
 namespace fvc {
 
+// Face loops write their own face; cell loops gather (Threading.hpp).
+namespace {
+bool emptyFace(const Mesh& m, Label f) {
+    return m.patches[static_cast<std::size_t>(m.boundaryFacePatch[f - m.nInternalFaces()])].type ==
+           mesh::PatchType::empty;
+}
+} // namespace
+
 std::vector<double> flux(const VectorField& U) {
     const Mesh& m = U.mesh();
-    std::vector<double> phi(static_cast<std::size_t>(m.nFaces()), 0.0);
-    for (Label f = 0; f < m.nInternalFaces(); ++f) {
-        const double w = m.weight[f];
-        phi[f] = (w * U.cells[m.owner[f]] + (1 - w) * U.cells[m.neighbour[f]]).dot(m.Sf[f]);
-    }
-    for (const auto& p : m.patches) {
-        if (p.type == mesh::PatchType::empty) continue;
-        for (Label f = p.start; f < p.start + p.size; ++f) phi[f] = U.bface(f).dot(m.Sf[f]);
+    const Label ni = m.nInternalFaces(), nf = m.nFaces();
+    std::vector<double> phi(static_cast<std::size_t>(nf));
+#pragma omp parallel for schedule(static) if (nf > minParallelLoop())
+    for (Label f = 0; f < nf; ++f) {
+        if (f < ni) {
+            const double w = m.weight[f];
+            phi[f] = (w * U.cells[m.owner[f]] + (1 - w) * U.cells[m.neighbour[f]]).dot(m.Sf[f]);
+        } else {
+            phi[f] = emptyFace(m, f) ? 0.0 : U.bface(f).dot(m.Sf[f]);
+        }
     }
     return phi;
 }
 
 std::vector<double> div(const Mesh& m, const std::vector<double>& phi) {
-    std::vector<double> d(static_cast<std::size_t>(m.nCells), 0.0);
-    for (Label f = 0; f < m.nInternalFaces(); ++f) {
-        d[m.owner[f]] += phi[f];
-        d[m.neighbour[f]] -= phi[f];
+    const Label nc = m.nCells, ni = m.nInternalFaces();
+    std::vector<double> d(static_cast<std::size_t>(nc));
+#pragma omp parallel for schedule(static) if (nc > minParallelLoop())
+    for (Label c = 0; c < nc; ++c) {
+        double s = 0.0;
+        forEachCellFace(m, c, [&](Label f, bool owned) {
+            if (owned || f >= ni)
+                s += phi[f];
+            else
+                s -= phi[f];
+        });
+        d[c] = s;
     }
-    for (Label f = m.nInternalFaces(); f < m.nFaces(); ++f) d[m.owner[f]] += phi[f];
     return d;
 }
 
 template <class T> std::vector<T> interpolate(const VolField<T>& x) {
     const Mesh& m = x.mesh();
-    std::vector<T> xf(static_cast<std::size_t>(m.nFaces()), zero<T>());
-    for (Label f = 0; f < m.nInternalFaces(); ++f) {
-        const double w = m.weight[f];
-        xf[f] = w * x.cells[m.owner[f]] + (1 - w) * x.cells[m.neighbour[f]];
+    const Label ni = m.nInternalFaces(), nf = m.nFaces();
+    std::vector<T> xf(static_cast<std::size_t>(nf));
+#pragma omp parallel for schedule(static) if (nf > minParallelLoop())
+    for (Label f = 0; f < nf; ++f) {
+        if (f < ni) {
+            const double w = m.weight[f];
+            xf[f] = w * x.cells[m.owner[f]] + (1 - w) * x.cells[m.neighbour[f]];
+        } else {
+            xf[f] = x.bface(f);
+        }
     }
-    for (Label f = m.nInternalFaces(); f < m.nFaces(); ++f) xf[f] = x.bface(f);
     return xf;
 }
 template std::vector<double> interpolate(const VolField<double>&);
@@ -62,13 +86,17 @@ template std::vector<Vec3> interpolate(const VolField<Vec3>&);
 
 std::vector<double> interpolate(const Mesh& m, const std::vector<double>& cells,
                                 const std::vector<double>& boundary) {
-    std::vector<double> xf(static_cast<std::size_t>(m.nFaces()), 0.0);
-    for (Label f = 0; f < m.nInternalFaces(); ++f) {
-        const double w = m.weight[f];
-        xf[f] = w * cells[m.owner[f]] + (1 - w) * cells[m.neighbour[f]];
+    const Label ni = m.nInternalFaces(), nf = m.nFaces();
+    std::vector<double> xf(static_cast<std::size_t>(nf));
+#pragma omp parallel for schedule(static) if (nf > minParallelLoop())
+    for (Label f = 0; f < nf; ++f) {
+        if (f < ni) {
+            const double w = m.weight[f];
+            xf[f] = w * cells[m.owner[f]] + (1 - w) * cells[m.neighbour[f]];
+        } else {
+            xf[f] = boundary[static_cast<std::size_t>(f - ni)];
+        }
     }
-    for (Label f = m.nInternalFaces(); f < m.nFaces(); ++f)
-        xf[f] = boundary[static_cast<std::size_t>(f - m.nInternalFaces())];
     return xf;
 }
 
@@ -111,7 +139,9 @@ FvMatrix<T> ddt(const VolField<T>& x, const std::vector<T>& old, const std::vect
     FvMatrix<T> M(m);
     const bool bdf2 = scheme == TimeScheme::bdf2 && !firstStep;
     const double c0 = bdf2 ? 1.5 : 1.0, c1 = bdf2 ? 2.0 : 1.0, c2 = bdf2 ? -0.5 : 0.0;
-    for (Label c = 0; c < m.nCells; ++c) {
+    const Label nc = m.nCells;
+#pragma omp parallel for schedule(static) if (nc > minParallelLoop())
+    for (Label c = 0; c < nc; ++c) {
         const double vdt = m.V[c] / dt;
         M.A.diag[c] = c0 * vdt;
         M.source[c] = vdt * (c1 * old[c] + (bdf2 ? T(c2 * oldOld[c]) : zero<T>()));
@@ -139,20 +169,25 @@ inline double project(const Vec3& a, const Vec3& b) {
 }
 } // namespace
 
+// Convection: a face loop writes the upwind coefficients and the deferred correction of
+// each internal face; a cell loop gathers the diagonal and the source, adding the boundary
+// faces (which have one cell) in place.
 template <class T>
 FvMatrix<T> div(const std::vector<double>& phi, const VolField<T>& x, ConvectionScheme scheme,
                 const std::vector<typename GradType<T>::type>& grad) {
     const Mesh& m = x.mesh();
     FvMatrix<T> M(m);
     auto& A = M.A;
-    for (Label f = 0; f < m.nInternalFaces(); ++f) {
+    const Label ni = m.nInternalFaces(), nc = m.nCells;
+    const bool upwind = scheme == ConvectionScheme::upwind;
+    std::vector<T> corr(upwind ? 0 : static_cast<std::size_t>(ni));
+#pragma omp parallel for schedule(static) if (ni > minParallelLoop())
+    for (Label f = 0; f < ni; ++f) {
         const Label o = m.owner[f], n = m.neighbour[f];
         const double F = phi[f];
-        A.diag[o] += std::max(F, 0.0);
         A.upper[f] += std::min(F, 0.0);
-        A.diag[n] += std::max(-F, 0.0);
         A.lower[f] += -std::max(F, 0.0);
-        if (scheme == ConvectionScheme::upwind) continue;
+        if (upwind) continue;
         const T& xo = x.cells[o];
         const T& xn = x.cells[n];
         const double w = m.weight[f];
@@ -177,28 +212,40 @@ FvMatrix<T> div(const std::vector<double>& phi, const VolField<T>& x, Convection
             }
             xHo = xu + lim * (xLin - xu);
         }
-        const T corr = F * (xHo - xu);
-        M.source[o] -= corr;
-        M.source[n] += corr;
+        corr[f] = F * (xHo - xu);
     }
-    for (std::size_t p = 0; p < m.patches.size(); ++p) {
-        const auto& patch = m.patches[p];
-        const auto kind = x.patches[p].kind;
-        if (kind == BcKind::empty) continue;
-        for (Label f = patch.start; f < patch.start + patch.size; ++f) {
-            const Label o = m.owner[f];
+#pragma omp parallel for schedule(static) if (nc > minParallelLoop())
+    for (Label c = 0; c < nc; ++c) {
+        double diag = 0.0;
+        T src = zero<T>();
+        forEachCellFace(m, c, [&](Label f, bool owned) {
             const double F = phi[f];
+            if (f < ni) {
+                diag += owned ? std::max(F, 0.0) : std::max(-F, 0.0);
+                if (upwind) return;
+                if (owned)
+                    src -= corr[f];
+                else
+                    src += corr[f];
+                return;
+            }
+            const auto kind = x.patches[static_cast<std::size_t>(m.boundaryFacePatch[f - ni])].kind;
+            if (kind == BcKind::empty) return;
             const bool implicitOut =
                 F > 0 && (kind == BcKind::zeroGradient || kind == BcKind::inletOutlet);
             if (implicitOut)
-                A.diag[o] += F;
+                diag += F;
             else
-                M.source[o] -= F * x.bface(f);
-        }
+                src -= F * x.bface(f);
+        });
+        A.diag[c] = diag;
+        M.source[c] = src;
     }
     return M;
 }
 
+// Diffusion: the face loop writes the coefficient (upper = lower) and the non-orthogonal
+// correction of each internal face; the cell loop gathers them with the boundary faces.
 template <class T>
 FvMatrix<T> laplacian(const std::vector<double>& gammaFace, const VolField<T>& x,
                       const std::vector<typename GradType<T>::type>& grad) {
@@ -206,50 +253,64 @@ FvMatrix<T> laplacian(const std::vector<double>& gammaFace, const VolField<T>& x
     FvMatrix<T> M(m);
     auto& A = M.A;
     const bool correct = !grad.empty();
-    for (Label f = 0; f < m.nInternalFaces(); ++f) {
+    const Label ni = m.nInternalFaces(), nc = m.nCells;
+    std::vector<T> corr(correct ? static_cast<std::size_t>(ni) : 0);
+#pragma omp parallel for schedule(static) if (ni > minParallelLoop())
+    for (Label f = 0; f < ni; ++f) {
         const Label o = m.owner[f], n = m.neighbour[f];
         const InternalSplit split = overRelaxedSplit(m, f);
         const double a = gammaFace[f] * split.coeff;
         A.upper[f] += a;
         A.lower[f] += a;
-        A.diag[o] -= a;
-        A.diag[n] -= a;
         if (correct) {
             const double w = m.weight[f];
             const typename GradType<T>::type gf = w * grad[o] + (1 - w) * grad[n];
-            const T c = gammaFace[f] * dotGrad(split.T, gf);
-            M.source[o] -= c;
-            M.source[n] += c;
+            corr[f] = gammaFace[f] * dotGrad(split.T, gf);
         }
     }
-    for (std::size_t p = 0; p < m.patches.size(); ++p) {
-        const auto& patch = m.patches[p];
-        const auto kind = x.patches[p].kind;
-        if (kind == BcKind::empty || kind == BcKind::zeroGradient || kind == BcKind::inletOutlet)
-            continue; // zero normal gradient (inletOutlet: inflow faces are lagged in value only)
-        for (Label f = patch.start; f < patch.start + patch.size; ++f) {
-            const Label o = m.owner[f];
+#pragma omp parallel for schedule(static) if (nc > minParallelLoop())
+    for (Label c = 0; c < nc; ++c) {
+        double diag = 0.0;
+        T src = zero<T>();
+        T bDiag = zero<T>();
+        forEachCellFace(m, c, [&](Label f, bool owned) {
+            if (f < ni) {
+                diag -= A.upper[f]; // the coefficient a of the face loop
+                if (!correct) return;
+                if (owned)
+                    src -= corr[f];
+                else
+                    src += corr[f];
+                return;
+            }
+            const auto kind = x.patches[static_cast<std::size_t>(m.boundaryFacePatch[f - ni])].kind;
+            if (kind == BcKind::empty || kind == BcKind::zeroGradient ||
+                kind == BcKind::inletOutlet)
+                return; // zero normal gradient (inletOutlet: inflow faces are lagged in value only)
             const BoundarySplit split = boundarySplit(m, f);
             const double a = gammaFace[f] * split.coeff;
             if (kind == BcKind::fixedValue) {
-                A.diag[o] -= a;
-                M.source[o] -= a * x.bface(f);
-                if (correct) M.source[o] += a * dotGrad(split.k, grad[o]);
+                diag -= a;
+                src -= a * x.bface(f);
+                if (correct) src += a * dotGrad(split.k, grad[c]);
             } else if (kind == BcKind::symmetry) {
                 if constexpr (std::is_same_v<T, Vec3>) {
                     // value = -a (x_P . n) n: implicit n_i^2 part, explicit cross terms
                     const Vec3 n = m.Sf[f] / m.magSf[f];
-                    const Vec3& xp = x.cells[o];
+                    const Vec3& xp = x.cells[c];
                     for (int i = 0; i < 3; ++i) {
-                        M.bDiag[o][i] -= a * n[i] * n[i];
+                        bDiag[i] -= a * n[i] * n[i];
                         double cross = 0;
                         for (int j = 0; j < 3; ++j)
                             if (j != i) cross += n[j] * xp[j];
-                        M.source[o][i] += a * n[i] * cross;
+                        src[i] += a * n[i] * cross;
                     }
                 }
             }
-        }
+        });
+        A.diag[c] = diag;
+        M.source[c] = src;
+        M.bDiag[c] = bDiag;
     }
     return M;
 }
@@ -272,28 +333,32 @@ template FvMatrix<Vec3> laplacian(const std::vector<double>&, const VolField<Vec
 std::vector<double> laplacianFlux(const std::vector<double>& gammaFace, const ScalarField& x,
                                   const std::vector<Vec3>& grad) {
     const Mesh& m = x.mesh();
-    std::vector<double> flux(static_cast<std::size_t>(m.nFaces()), 0.0);
+    const Label ni = m.nInternalFaces(), nf = m.nFaces();
+    std::vector<double> flux(static_cast<std::size_t>(nf));
     const bool correct = !grad.empty();
-    for (Label f = 0; f < m.nInternalFaces(); ++f) {
-        const Label o = m.owner[f], n = m.neighbour[f];
-        const InternalSplit split = overRelaxedSplit(m, f);
-        double v = gammaFace[f] * split.coeff * (x.cells[n] - x.cells[o]);
-        if (correct) {
-            const double w = m.weight[f];
-            v += gammaFace[f] * split.T.dot(w * grad[o] + (1 - w) * grad[n]);
+#pragma omp parallel for schedule(static) if (nf > minParallelLoop())
+    for (Label f = 0; f < nf; ++f) {
+        if (f < ni) {
+            const Label o = m.owner[f], n = m.neighbour[f];
+            const InternalSplit split = overRelaxedSplit(m, f);
+            double v = gammaFace[f] * split.coeff * (x.cells[n] - x.cells[o]);
+            if (correct) {
+                const double w = m.weight[f];
+                v += gammaFace[f] * split.T.dot(w * grad[o] + (1 - w) * grad[n]);
+            }
+            flux[f] = v;
+            continue;
         }
-        flux[f] = v;
-    }
-    for (std::size_t p = 0; p < m.patches.size(); ++p) {
-        const auto& patch = m.patches[p];
-        if (x.patches[p].kind != BcKind::fixedValue) continue;
-        for (Label f = patch.start; f < patch.start + patch.size; ++f) {
-            const Label o = m.owner[f];
-            const BoundarySplit split = boundarySplit(m, f);
-            double xp = x.cells[o];
-            if (correct) xp += split.k.dot(grad[o]);
-            flux[f] = gammaFace[f] * split.coeff * (x.bface(f) - xp);
+        const auto kind = x.patches[static_cast<std::size_t>(m.boundaryFacePatch[f - ni])].kind;
+        if (kind != BcKind::fixedValue) {
+            flux[f] = 0.0;
+            continue;
         }
+        const Label o = m.owner[f];
+        const BoundarySplit split = boundarySplit(m, f);
+        double xp = x.cells[o];
+        if (correct) xp += split.k.dot(grad[o]);
+        flux[f] = gammaFace[f] * split.coeff * (x.bface(f) - xp);
     }
     return flux;
 }
