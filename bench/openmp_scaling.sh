@@ -1,0 +1,129 @@
+#!/usr/bin/env bash
+# Benchmark: OpenMP strong scaling of one freerun process on this machine. A 60^3
+# lid-driven cavity box (216000 cells, steady SIMPLEC, linear-upwind) is run for a fixed
+# number of iterations with --threads 1 and --threads 2 in this one script run. Setup and
+# output are taken out by also running 2 iterations: time per iteration =
+# (t(2 + N) - t(2)) / N. The 1-thread run is sampled by `perf record` to split the time
+# between the linear solvers and the rest (assembly, gradients, fluxes). The table
+# replaces the "bench:openmp" section of docs/performance.md.
+#   usage: bash bench/openmp_scaling.sh [build-dir] [iterations]
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+root="$(dirname "$here")"
+build="${1:-$root/build}"
+iters="${2:-30}"
+n=60
+work="$(mktemp -d /tmp/freerun-bench-openmp.XXXX)"
+exe="$build/freerun"
+[ -x "$exe" ] || { echo "bench: $exe missing (build first)"; exit 2; }
+
+cat > "$work/case.yaml" <<YAML
+# 3D lid-driven cavity, Re = 100, ${n}^3 cells (written by bench/openmp_scaling.sh)
+case: cavity3d-${n}
+mesh:
+  type: box
+  min: [0, 0, 0]
+  max: [1, 1, 1]
+  cells: [${n}, ${n}, ${n}]
+  patches:
+    xmin: {name: walls, type: wall}
+    xmax: {name: walls, type: wall}
+    ymin: {name: walls, type: wall}
+    ymax: {name: lid, type: wall}
+    zmin: {name: walls, type: wall}
+    zmax: {name: walls, type: wall}
+fluid:
+  density: 1
+  kinematic_viscosity: 0.01
+  gravity: [0, 0, 0]
+solver:
+  algorithm: simplec
+  max_iterations: 2
+  tolerance: 1e-14
+  relaxation: {U: 0.9, p: 1}
+  non_orthogonal_correctors: 0
+schemes:
+  convection: linear_upwind
+  gradient: least_squares
+boundary:
+  lid: {type: wall, velocity: [1, 0, 0]}
+  walls: {type: wall}
+YAML
+
+# run THREADS ITERATIONS [perf] -> prints wall seconds of the iterations part from summary.json
+run() {
+  local t=$1 it=$2 out="$work/t$1-i$2"
+  local cmd=("$exe" run "$work/case.yaml" --threads "$t" --set solver.max_iterations="$it"
+             --set output.directory="$out")
+  if [ "${3:-}" = perf ]; then
+    perf record -q -F 250 -o "$work/perf.data" -- "${cmd[@]}" > "$out.log" 2>&1
+  else
+    "${cmd[@]}" > "$out.log" 2>&1
+  fi
+  /usr/bin/python3 -c "import json;d=json.load(open('$out/summary.json'));print(d['wall_time_s'], d['iterations'], d['cells'])"
+}
+
+read -r t1a _ cells < <(run 1 2)
+read -r t1b it1 _ < <(run 1 $((iters + 2)) perf)
+read -r t2a _ _ < <(run 2 2)
+read -r t2b it2 _ < <(run 2 $((iters + 2)))
+
+# share of the samples in the linear solvers (solve, its DIC/DILU sweeps, dot products,
+# residual norms) and in the LDU matrix-vector product (threaded, called by the solvers)
+split=$(perf report -q -i "$work/perf.data" --no-children --sort symbol --stdio 2>/dev/null |
+  /usr/bin/python3 -c '
+import sys, re
+lin = mul = tot = 0.0
+for line in sys.stdin:
+    m = re.match(r"\s*([0-9.]+)%\s+\[\.\]\s+(.*)", line)
+    if not m: continue
+    p, sym = float(m.group(1)), m.group(2)
+    tot += p
+    if "LduMatrix::multiply" in sym: mul += p
+    elif re.search(r"core::solve|Preconditioner|residualNorm|core::\(anonymous namespace\)::(dot|sumMag)|inner_product", sym): lin += p
+print(f"{lin:.0f} {mul:.0f}")')
+lin=${split% *}; mul=${split#* }
+
+table=$(/usr/bin/python3 - "$iters" "$cells" "$t1a" "$t1b" "$t2a" "$t2b" "$lin" "$mul" "$it1" "$it2" <<'PY'
+import sys
+iters, cells = int(sys.argv[1]), int(sys.argv[2])
+t1a, t1b, t2a, t2b, lin, mul = map(float, sys.argv[3:9])
+it1, it2 = int(sys.argv[9]), int(sys.argv[10])
+p1 = (t1b - t1a) / (it1 - 2)
+p2 = (t2b - t2a) / (it2 - 2)
+s = p1 / p2
+# Amdahl: if only the non-solver part (and the product) were parallel, the speed-up bound
+serial = lin / 100.0
+print("| | 1 thread | 2 threads | speed-up |")
+print("|---|---|---|---|")
+print(f"| time per SIMPLEC iteration (s) | {p1:.3f} | {p2:.3f} | {s:.2f} |")
+print(f"| setup + 2 iterations + output (s) | {t1a:.2f} | {t2a:.2f} | {t1a/t2a:.2f} |")
+print()
+print(f"{cells} cells, {iters} timed iterations. Of the 1-thread time, {lin:.0f}% is in the "
+      f"linear solvers' own code (DIC/DILU sweeps, vector updates, dot products; serial) and "
+      f"{mul:.0f}% in the LDU matrix-vector product (threaded). With {lin:.0f}% serial, "
+      f"Amdahl's law bounds the 2-thread speed-up by {1/(serial + (1-serial)/2):.2f}.")
+PY
+)
+echo "$table"
+doc="$root/docs/performance.md"
+/usr/bin/python3 - "$doc" "$table" "$(date -u +%Y-%m-%d)" "$(nproc)" "$n" <<'PY'
+import sys, re
+doc, table, day, cores, n = sys.argv[1:]
+text = open(doc).read()
+section = (f"<!-- bench:openmp begin -->\n"
+           f"Measured {day} by `bench/openmp_scaling.sh` on this {cores}-core machine (shared with "
+           f"other jobs, so expect noise of some 10%): a {n}^3 lid-driven cavity box, Re = 100, "
+           f"steady SIMPLEC with linear-upwind convection, DIC-PCG for p and DILU-BiCGStab for U, "
+           f"one process, `freerun run --threads 1` and `--threads 2`. Time per iteration is "
+           f"(t(N + 2) - t(2)) / N from the runs' wall times, so setup and output cancel. The "
+           f"split comes from `perf record` of the 1-thread run.\n\n"
+           f"{table}\n<!-- bench:openmp end -->")
+pat = re.compile(r"<!-- bench:openmp begin -->.*?<!-- bench:openmp end -->", re.S)
+if pat.search(text):
+    text = pat.sub(lambda _: section, text)
+else:
+    text = text.rstrip() + "\n\n## OpenMP scaling (one process, 1 and 2 threads)\n\n" + section + "\n"
+open(doc, "w").write(text)
+PY
+echo "bench: wrote $doc (work files in $work)"
