@@ -102,7 +102,10 @@ print()
 print(f"{cells} cells, {iters} timed iterations. Of the 1-thread time, {lin:.0f}% is in the "
       f"linear solvers' own code (DIC/DILU sweeps, vector updates, dot products; serial) and "
       f"{mul:.0f}% in the LDU matrix-vector product (threaded). With {lin:.0f}% serial, "
-      f"Amdahl's law bounds the 2-thread speed-up by {1/(serial + (1-serial)/2):.2f}.")
+      f"Amdahl's law puts the 2-thread speed-up near {1/(serial + (1-serial)/2):.2f} (the perf "
+      f"shares include setup and are sampled on a shared machine, so the bound is approximate): "
+      f"the serial DIC/DILU preconditioners and Krylov loops of solver/core/LinearSolver are what "
+      f"limits the speed-up, not the threaded assembly, gradients and fluxes.")
 PY
 )
 echo "$table"
