@@ -73,22 +73,24 @@ read -r t2b it2 _ < <(run 2 $((iters + 2)))
 split=$(perf report -q -i "$work/perf.data" --no-children --sort symbol --stdio 2>/dev/null |
   /usr/bin/python3 -c '
 import sys, re
-lin = mul = tot = 0.0
+lin = mul = amg = tot = 0.0
 for line in sys.stdin:
     m = re.match(r"\s*([0-9.]+)%\s+\[\.\]\s+(.*)", line)
     if not m: continue
     p, sym = float(m.group(1)), m.group(2)
     tot += p
     if "LduMatrix::multiply" in sym: mul += p
+    elif sym.startswith("hypre_") or sym.startswith("HYPRE_"): amg += p
     elif re.search(r"core::solve|Preconditioner|residualNorm|core::\(anonymous namespace\)::(dot|sumMag)|inner_product", sym): lin += p
-print(f"{lin:.0f} {mul:.0f}")')
-lin=${split% *}; mul=${split#* }
+print(f"{lin:.0f} {mul:.0f} {amg:.0f}")')
+read -r lin mul amg <<< "$split"
 
-table=$(/usr/bin/python3 - "$iters" "$cells" "$t1a" "$t1b" "$t2a" "$t2b" "$lin" "$mul" "$it1" "$it2" <<'PY'
+table=$(/usr/bin/python3 - "$iters" "$cells" "$t1a" "$t1b" "$t2a" "$t2b" "$lin" "$mul" "$it1" "$it2" "$amg" <<'PY'
 import sys
 iters, cells = int(sys.argv[1]), int(sys.argv[2])
 t1a, t1b, t2a, t2b, lin, mul = map(float, sys.argv[3:9])
 it1, it2 = int(sys.argv[9]), int(sys.argv[10])
+amg = float(sys.argv[11])
 p1 = (t1b - t1a) / (it1 - 2)
 p2 = (t2b - t2a) / (it2 - 2)
 s = p1 / p2
@@ -99,13 +101,13 @@ print("|---|---|---|---|")
 print(f"| time per SIMPLEC iteration (s) | {p1:.3f} | {p2:.3f} | {s:.2f} |")
 print(f"| setup + 2 iterations + output (s) | {t1a:.2f} | {t2a:.2f} | {t1a/t2a:.2f} |")
 print()
-print(f"{cells} cells, {iters} timed iterations. Of the 1-thread time, {lin:.0f}% is in the "
-      f"linear solvers' own code (DIC/DILU sweeps, vector updates, dot products; serial) and "
-      f"{mul:.0f}% in the LDU matrix-vector product (threaded). With {lin:.0f}% serial, "
-      f"Amdahl's law puts the 2-thread speed-up near {1/(serial + (1-serial)/2):.2f} (the perf "
-      f"shares include setup and are sampled on a shared machine, so the bound is approximate): "
-      f"the serial DIC/DILU preconditioners and Krylov loops of solver/core/LinearSolver are what "
-      f"limits the speed-up, not the threaded assembly, gradients and fluxes.")
+print(f"{cells} cells, {iters} timed iterations. perf of the 1-thread run: {amg:.0f}% in hypre "
+      f"(BoomerAMG setup and cycles of the pressure solve), {lin:.0f}% in freerun's own Krylov "
+      f"code (the momentum solves: DILU sweeps, vector updates, dot products; serial) and "
+      f"{mul:.0f}% in the LDU matrix-vector product (threaded); the rest is assembly, gradients "
+      f"and fluxes (threaded). The speed-up is bounded by the serial Krylov code and by how "
+      f"well hypre's setup threads; the next step is threading the Krylov vector operations and "
+      f"reusing the AMG hierarchy between SIMPLE iterations.")
 PY
 )
 echo "$table"
@@ -114,10 +116,11 @@ doc="$root/docs/performance.md"
 import sys, re
 doc, table, day, cores, n = sys.argv[1:]
 text = open(doc).read()
+load = open("/proc/loadavg").read().split()[0]
 section = (f"<!-- bench:openmp begin -->\n"
-           f"Measured {day} by `bench/openmp_scaling.sh` on this {cores}-core machine (shared with "
-           f"other jobs, so expect noise of some 10%): a {n}^3 lid-driven cavity box, Re = 100, "
-           f"steady SIMPLEC with linear-upwind convection, DIC-PCG for p and DILU-BiCGStab for U, "
+           f"Measured {day} by `bench/openmp_scaling.sh` on this {cores}-core machine (load average "
+           f"{load} at the start): a {n}^3 lid-driven cavity box, Re = 100, "
+           f"steady SIMPLEC with linear-upwind convection, hypre BoomerAMG-PCG for p and DILU-BiCGStab for U, "
            f"one process, `freerun run --threads 1` and `--threads 2`. Time per iteration is "
            f"(t(N + 2) - t(2)) / N from the runs' wall times, so setup and output cancel. The "
            f"split comes from `perf record` of the 1-thread run.\n\n"

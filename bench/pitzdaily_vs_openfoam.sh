@@ -97,7 +97,7 @@ section = (f"<!-- bench:pitzDaily-laminar begin -->\n"
            f"each, serial. Laminar pitzDaily (12225 cells, OpenFOAM's blockMesh), linear-upwind "
            f"convection, SIMPLEC/consistent SIMPLE with U relaxation 0.9, both stopped when the "
            f"initial residuals of U and p fall below 1e-5. OpenFOAM uses the tutorial's GAMG for p "
-           f"(relTol 0.1) and symGaussSeidel for U; freerun uses DIC-PCG for p (relTol 0.01) and "
+           f"(relTol 0.1) and symGaussSeidel for U; freerun uses hypre BoomerAMG-PCG for p (relTol 0.01) and "
            f"DILU-BiCGStab for U. Peak memory is the whole process (maximum resident set size).\n\n"
            f"{table}\n<!-- bench:pitzDaily-laminar end -->")
 pat = re.compile(r"<!-- bench:pitzDaily-laminar begin -->.*?<!-- bench:pitzDaily-laminar end -->", re.S)
