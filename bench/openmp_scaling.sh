@@ -119,7 +119,7 @@ text = open(doc).read()
 load = open("/proc/loadavg").read().split()[0]
 section = (f"<!-- bench:openmp begin -->\n"
            f"Measured {day} by `bench/openmp_scaling.sh` on this {cores}-core machine (load average "
-           f"{load} at the start): a {n}^3 lid-driven cavity box, Re = 100, "
+           f"{load} when it finished): a {n}^3 lid-driven cavity box, Re = 100, "
            f"steady SIMPLEC with linear-upwind convection, hypre BoomerAMG-PCG for p and DILU-BiCGStab for U, "
            f"one process, `freerun run --threads 1` and `--threads 2`. Time per iteration is "
            f"(t(N + 2) - t(2)) / N from the runs' wall times, so setup and output cancel. The "
