@@ -26,12 +26,6 @@ void ensureMpi() {
 
 namespace {
 
-double sumMag(const std::vector<double>& v) {
-    double s = 0;
-    for (double x : v) s += std::abs(x);
-    return s;
-}
-
 // hypre objects for one solve; destroyed in reverse order.
 struct HypreSystem {
     HYPRE_IJMatrix A = nullptr;

@@ -7,13 +7,13 @@
 
 namespace freerun::core {
 
-namespace {
-
 double sumMag(const std::vector<double>& v) {
     double s = 0;
     for (double x : v) s += std::abs(x);
     return s;
 }
+
+namespace {
 
 // Incomplete factorisation on the LDU pattern: reciprocal of the modified diagonal.
 // Symmetric (DIC) and asymmetric (DILU) share the form rD_N -= l_f u_f / rD_O.

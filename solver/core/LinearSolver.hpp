@@ -30,6 +30,9 @@ struct SolverStats {
 SolverStats solve(const LduMatrix& A, std::vector<double>& x, const std::vector<double>& b,
                   const SolverSettings& s);
 
+/// Sum of absolute values (the numerator of the normalised residual).
+double sumMag(const std::vector<double>& v);
+
 /// Normalisation factor of OpenFOAM's residual: sum(|Ax - A xbar| + |b - A xbar|).
 double residualNorm(const LduMatrix& A, const std::vector<double>& x, const std::vector<double>& b,
                     const std::vector<double>& Ax);
