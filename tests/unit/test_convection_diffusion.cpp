@@ -6,6 +6,8 @@
 #include "solver/core/LinearSolver.hpp"
 #include "solver/core/Operators.hpp"
 
+#include "SampledField.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -27,18 +29,8 @@ mesh::Mesh box(std::array<int, 3> n, double perturbation, bool twoD = false) {
     return mesh::makeBox(s);
 }
 
-/// Cell values f(C); every non-empty patch fixedValue with the exact face values f(Cf).
 ScalarField sampled(const Mesh& m, const std::function<double(const Vec3&)>& f) {
-    ScalarField x("x", m);
-    for (Label c = 0; c < m.nCells; ++c) x.cells[c] = f(m.C[c]);
-    for (std::size_t p = 0; p < m.patches.size(); ++p) {
-        if (x.patches[p].kind == BcKind::empty) continue;
-        x.patches[p].kind = BcKind::fixedValue;
-        const auto& pa = m.patches[p];
-        for (Label i = 0; i < pa.size; ++i) x.patches[p].value[i] = f(m.Cf[pa.start + i]);
-    }
-    x.correctBoundary();
-    return x;
+    return freerun::testing::sampled<double>(m, f);
 }
 
 /// M(x) = (A + bDiag) x - source, per cell.

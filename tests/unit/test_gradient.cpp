@@ -5,6 +5,8 @@
 #include "mesh/generators/BoxMesh.hpp"
 #include "solver/core/Gradient.hpp"
 
+#include "SampledField.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -26,19 +28,7 @@ mesh::Mesh box(std::array<int, 3> n, double perturbation, bool twoD = false) {
     return mesh::makeBox(s);
 }
 
-/// A field with cell values f(C) and fixedValue patches holding the exact face values f(Cf).
-template <class T> VolField<T> sampled(const Mesh& m, const std::function<T(const Vec3&)>& f) {
-    VolField<T> x("x", m);
-    for (Label c = 0; c < m.nCells; ++c) x.cells[c] = f(m.C[c]);
-    for (std::size_t p = 0; p < m.patches.size(); ++p) {
-        if (x.patches[p].kind == BcKind::empty) continue;
-        x.patches[p].kind = BcKind::fixedValue;
-        const auto& pa = m.patches[p];
-        for (Label i = 0; i < pa.size; ++i) x.patches[p].value[i] = f(m.Cf[pa.start + i]);
-    }
-    x.correctBoundary();
-    return x;
-}
+using freerun::testing::sampled;
 
 bool isBoundaryCell(const Mesh& m, Label c, std::vector<char>& cache) {
     if (cache.empty()) {
