@@ -96,8 +96,10 @@ void Mesh::computeGeometry() {
     }
 
     // Cell centre estimate: average of face centres; then pyramid decomposition.
-    std::vector<Vec3> est(nCells, Vec3::Zero());
-    std::vector<int> nfc(nCells, 0);
+    // Owned cells only: a ghost's faces are not all here, its geometry comes from its owner.
+    const Label nAll = nCellsWithGhosts();
+    std::vector<Vec3> est(nAll, Vec3::Zero());
+    std::vector<int> nfc(nAll, 0);
     for (Label f = 0; f < nf; ++f) {
         est[owner[f]] += Cf[f];
         ++nfc[owner[f]];
@@ -118,8 +120,8 @@ void Mesh::computeGeometry() {
     }
     for (Label c = 0; c < nCells; ++c) est[c] /= std::max(nfc[c], 1);
 
-    C.assign(nCells, Vec3::Zero());
-    V.assign(nCells, 0.0);
+    C.assign(nAll, Vec3::Zero());
+    V.assign(nAll, 0.0);
     auto addPyramid = [&](Label c, const Vec3& fc, const Vec3& sf) {
         // 3*pyramid volume = Sf.(Cf - est); centroid of pyramid at 3/4 from apex
         const double pv = sf.dot(fc - est[c]);
@@ -136,6 +138,8 @@ void Mesh::computeGeometry() {
             C[c] = est[c];
         V[c] /= 3.0;
     }
+    halo.exchange(C);
+    halo.exchange(V);
 
     weight.assign(nf, 1.0);
     delta.assign(nf, Vec3::Zero());
@@ -149,6 +153,7 @@ void Mesh::computeGeometry() {
     }
     for (Label f = ni; f < nf; ++f) delta[f] = Cf[f] - C[owner[f]];
     computeCellFaces();
+    if (!comm.parallel() && globalFace.size() != static_cast<std::size_t>(nf)) setSerialIdentity();
 }
 
 void Mesh::computeCellFaces() {
@@ -158,7 +163,8 @@ void Mesh::computeCellFaces() {
     // cell's list increasing
     cellFaceOffsets.assign(static_cast<std::size_t>(nCells) + 1, 0);
     for (Label f = 0; f < nf; ++f) ++cellFaceOffsets[owner[f] + 1];
-    for (Label f = 0; f < ni; ++f) ++cellFaceOffsets[neighbour[f] + 1];
+    for (Label f = 0; f < ni; ++f)
+        if (neighbour[f] < nCells) ++cellFaceOffsets[neighbour[f] + 1];
     for (Label c = 0; c < nCells; ++c) cellFaceOffsets[c + 1] += cellFaceOffsets[c];
     cellFaces.assign(static_cast<std::size_t>(cellFaceOffsets[nCells]), 0);
     cellFaceSign.assign(cellFaces.size(), 0);
@@ -167,7 +173,7 @@ void Mesh::computeCellFaces() {
         const Label ko = next[owner[f]]++;
         cellFaces[ko] = f;
         cellFaceSign[ko] = 1;
-        if (f < ni) {
+        if (f < ni && neighbour[f] < nCells) {
             const Label kn = next[neighbour[f]]++;
             cellFaces[kn] = f;
             cellFaceSign[kn] = -1;
@@ -180,7 +186,17 @@ void Mesh::computeCellFaces() {
 }
 
 double Mesh::totalVolume() const {
-    return std::accumulate(V.begin(), V.end(), 0.0);
+    return comm.sum(std::accumulate(V.begin(), V.begin() + nCells, 0.0));
+}
+
+void Mesh::setSerialIdentity() {
+    globalCell.resize(static_cast<std::size_t>(nCells));
+    std::iota(globalCell.begin(), globalCell.end(), std::int64_t{0});
+    globalFace.resize(static_cast<std::size_t>(nFaces()));
+    std::iota(globalFace.begin(), globalFace.end(), std::int64_t{0});
+    faceFlipped.assign(static_cast<std::size_t>(nFaces()), 0);
+    nGlobalCells = nCells;
+    nGlobalFaces = nFaces();
 }
 
 void Mesh::checkTopology() const {
@@ -199,7 +215,7 @@ void Mesh::checkTopology() const {
             throw MeshError("mesh: face " + std::to_string(f) + " has owner out of range");
     }
     for (Label f = 0; f < nInternalFaces(); ++f)
-        if (neighbour[f] < 0 || neighbour[f] >= nCells || neighbour[f] == owner[f])
+        if (neighbour[f] < 0 || neighbour[f] >= nCellsWithGhosts() || neighbour[f] == owner[f])
             throw MeshError("mesh: internal face " + std::to_string(f) + " has a bad neighbour");
     Label next = nInternalFaces();
     for (const auto& p : patches) {

@@ -9,6 +9,8 @@
 // zero-size patch entries of type `cyclic` so decks and writers still see them.
 // Geometry is structure-of-arrays and is recomputed only when the mesh moves.
 
+#include "Parallel.hpp"
+
 #include <Eigen/Dense>
 #include <cstdint>
 #include <span>
@@ -62,19 +64,34 @@ public:
     std::vector<Label> facePoints;
     std::vector<Label> owner;     ///< size nFaces
     std::vector<Label> neighbour; ///< size nInternalFaces
-    Label nCells = 0;
+    Label nCells = 0;      ///< cells this rank owns (all cells in a serial run)
+    Label nGhostCells = 0; ///< one layer of other ranks' cells, stored after the owned ones
     std::vector<Patch> patches;
     std::vector<CellZone> zones;
     std::vector<CyclicPair> cyclics;
     /// 2 for a one-cell-thick mesh with `empty` patches (the empty direction is `emptyAxis`).
     int dimension = 3;
 
+    // ---- distribution (Decompose.hpp; identity in a serial run)
+    // Processor faces are internal faces whose neighbour is a ghost (>= nCells); their owner
+    // is always the local cell, so each of the two ranks stores the face from its own side.
+    // Cell values of ghosts are refreshed by `halo`; cell gathers and matrix rows cover the
+    // owned cells only.
+    Communicator comm;
+    Halo halo;
+    std::vector<std::int64_t> globalCell; ///< per local cell (owned + ghost): id in the whole mesh
+    std::vector<std::int64_t> globalFace; ///< per local face: id in the whole mesh
+    /// 1 where the local face is the whole mesh's face reversed (a processor face whose
+    /// global owner is the ghost). Sums over faces skip these, so each face counts once.
+    std::vector<std::uint8_t> faceFlipped;
+    std::int64_t nGlobalCells = 0, nGlobalFaces = 0;
+
     // ---- geometry (computeGeometry)
     std::vector<Vec3> Cf;       ///< face centres
     std::vector<Vec3> Sf;       ///< face area vectors (out of the owner)
     std::vector<double> magSf;  ///< |Sf|
-    std::vector<Vec3> C;        ///< cell centres
-    std::vector<double> V;      ///< cell volumes
+    std::vector<Vec3> C;        ///< cell centres (owned and ghost)
+    std::vector<double> V;      ///< cell volumes (owned and ghost)
     std::vector<double> weight; ///< owner interpolation weight (internal); 1 on boundary
     std::vector<Vec3> delta;    ///< owner centre to neighbour centre (internal), to Cf (boundary)
     std::vector<Vec3> neighbourShift; ///< per internal face: add to C[neighbour] (periodic image)
@@ -91,6 +108,10 @@ public:
     std::vector<Label> boundaryFacePatch;  ///< patch index per boundary face (f - nInternal)
 
     Label nFaces() const { return static_cast<Label>(owner.size()); }
+    Label nCellsWithGhosts() const { return nCells + nGhostCells; }
+    /// The rank stores this face's global orientation (false on the far side of a processor
+    /// face): reductions over faces count a face where this holds.
+    bool countsFace(Label f) const { return faceFlipped.empty() || !faceFlipped[f]; }
     Label nInternalFaces() const { return static_cast<Label>(neighbour.size()); }
     std::span<const Label> face(Label f) const {
         return {facePoints.data() + faceOffsets[f],
@@ -112,7 +133,10 @@ public:
     void computeCellFaces();
     /// Topology consistency (sizes, ranges, ordering, closed cells); throws MeshError.
     void checkTopology() const;
+    /// Volume of the whole mesh (summed over ranks).
     double totalVolume() const;
+    /// Marks a one-rank mesh as the whole mesh: global ids are the local ones.
+    void setSerialIdentity();
 };
 
 } // namespace freerun::mesh

@@ -1,6 +1,6 @@
 # Every tests/<dir>/test_*.cpp is one GoogleTest executable labelled <dir>
 # (unit, verification), linked against all freerun libraries. A test that must carry
-# extra labels (slow, mpi) lists them in a line "// ctest-labels: slow" in its source.
+# extra labels (slow) lists them in a line "// ctest-labels: slow" in its source.
 set(FREERUN_TEST_LIBS freerun_mesh freerun_io freerun_solver_core freerun_flow)
 
 function(freerun_add_tests dir label)
@@ -21,8 +21,19 @@ function(freerun_add_tests dir label)
       string(REPLACE " " ";" extra "${extra}")
       list(APPEND labels ${extra})
     endif()
-    add_test(NAME ${name} COMMAND ${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-    set_tests_properties(${name} PROPERTIES LABELS "${labels}")
+    # "// ctest-mpi-ranks: N" runs the executable on N ranks (label mpi)
+    file(STRINGS ${src} ranks REGEX "^// ctest-mpi-ranks:")
+    if(ranks)
+      string(REGEX REPLACE "^// ctest-mpi-ranks:[ ]*" "" ranks "${ranks}")
+      add_test(NAME ${name} COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe -np ${ranks}
+        $<TARGET_FILE:${name}> WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+      list(APPEND labels mpi)
+    else()
+      add_test(NAME ${name} COMMAND ${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    endif()
+    # as root, Open MPI refuses to start without these (DESIGN.md dependencies)
+    set_tests_properties(${name} PROPERTIES LABELS "${labels}" ENVIRONMENT
+      "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
   endforeach()
 endfunction()
 

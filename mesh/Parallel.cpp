@@ -1,0 +1,91 @@
+#include "Parallel.hpp"
+
+#include <cstdlib>
+#include <cstring>
+
+namespace freerun::mesh {
+
+void ensureMpi() {
+    int initialised = 0;
+    MPI_Initialized(&initialised);
+    if (initialised) return;
+    int provided = 0;
+    MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
+    std::atexit([] {
+        int finalised = 0;
+        MPI_Finalized(&finalised);
+        if (!finalised) MPI_Finalize();
+    });
+}
+
+Communicator::Communicator(MPI_Comm comm) : comm_(comm) {
+    ensureMpi();
+    MPI_Comm_rank(comm_, &rank_);
+    MPI_Comm_size(comm_, &size_);
+}
+
+double Communicator::sum(double v) const {
+    if (size_ == 1) return v;
+    double r = 0;
+    MPI_Allreduce(&v, &r, 1, MPI_DOUBLE, MPI_SUM, comm_);
+    return r;
+}
+
+std::int64_t Communicator::sum(std::int64_t v) const {
+    if (size_ == 1) return v;
+    std::int64_t r = 0;
+    MPI_Allreduce(&v, &r, 1, MPI_INT64_T, MPI_SUM, comm_);
+    return r;
+}
+
+double Communicator::max(double v) const {
+    if (size_ == 1) return v;
+    double r = 0;
+    MPI_Allreduce(&v, &r, 1, MPI_DOUBLE, MPI_MAX, comm_);
+    return r;
+}
+
+double Communicator::min(double v) const {
+    if (size_ == 1) return v;
+    double r = 0;
+    MPI_Allreduce(&v, &r, 1, MPI_DOUBLE, MPI_MIN, comm_);
+    return r;
+}
+
+void Communicator::sum(double* v, int n) const {
+    if (size_ == 1 || n == 0) return;
+    MPI_Allreduce(MPI_IN_PLACE, v, n, MPI_DOUBLE, MPI_SUM, comm_);
+}
+
+bool Communicator::any(bool v) const {
+    if (size_ == 1) return v;
+    int in = v ? 1 : 0, out = 0;
+    MPI_Allreduce(&in, &out, 1, MPI_INT, MPI_LOR, comm_);
+    return out != 0;
+}
+
+// Receives are posted first straight into the ghost slots (contiguous per neighbour), then
+// the sends from one packed buffer; both complete in one MPI_Waitall.
+void Halo::exchangeBytes(char* data, std::size_t bytes) const {
+    const std::size_t nn = neighbours.size();
+    requests_.resize(2 * nn);
+    sendBuffer_.resize(static_cast<std::size_t>(sendCells.size()) * bytes);
+    constexpr int tag = 7301;
+    for (std::size_t i = 0; i < nn; ++i) {
+        const std::size_t first = static_cast<std::size_t>(firstGhost + recvOffsets[i]);
+        const int count = static_cast<int>((recvOffsets[i + 1] - recvOffsets[i]) * bytes);
+        MPI_Irecv(data + first * bytes, count, MPI_BYTE, neighbours[i], tag, comm,
+                  &requests_[i]);
+    }
+    for (std::size_t k = 0; k < sendCells.size(); ++k)
+        std::memcpy(sendBuffer_.data() + k * bytes,
+                    data + static_cast<std::size_t>(sendCells[k]) * bytes, bytes);
+    for (std::size_t i = 0; i < nn; ++i) {
+        const int count = static_cast<int>((sendOffsets[i + 1] - sendOffsets[i]) * bytes);
+        MPI_Isend(sendBuffer_.data() + static_cast<std::size_t>(sendOffsets[i]) * bytes, count,
+                  MPI_BYTE, neighbours[i], tag, comm, &requests_[nn + i]);
+    }
+    MPI_Waitall(static_cast<int>(requests_.size()), requests_.data(), MPI_STATUSES_IGNORE);
+}
+
+} // namespace freerun::mesh
