@@ -56,6 +56,7 @@ Mesh extractPart(const Mesh& whole, const std::vector<int>& part, const Communic
     m.dimension = whole.dimension;
     m.nGlobalCells = nG;
     m.nGlobalFaces = whole.nFaces();
+    m.nGlobalInternalFaces = niG;
 
     // ---- cells: owned in global order, then ghosts by (rank, global id)
     std::vector<Label> loc(static_cast<std::size_t>(nG), -1);

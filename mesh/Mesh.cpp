@@ -197,6 +197,7 @@ void Mesh::setSerialIdentity() {
     faceFlipped.assign(static_cast<std::size_t>(nFaces()), 0);
     nGlobalCells = nCells;
     nGlobalFaces = nFaces();
+    nGlobalInternalFaces = nInternalFaces();
 }
 
 void Mesh::checkTopology() const {

@@ -84,7 +84,7 @@ public:
     /// 1 where the local face is the whole mesh's face reversed (a processor face whose
     /// global owner is the ghost). Sums over faces skip these, so each face counts once.
     std::vector<std::uint8_t> faceFlipped;
-    std::int64_t nGlobalCells = 0, nGlobalFaces = 0;
+    std::int64_t nGlobalCells = 0, nGlobalFaces = 0, nGlobalInternalFaces = 0;
 
     // ---- geometry (computeGeometry)
     std::vector<Vec3> Cf;       ///< face centres

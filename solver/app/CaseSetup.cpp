@@ -1,5 +1,6 @@
 #include "CaseSetup.hpp"
 
+#include "mesh/Decompose.hpp"
 #include "mesh/Quality.hpp"
 #include "mesh/generators/BoxMesh.hpp"
 #include "mesh/generators/CylinderOGrid.hpp"
@@ -112,12 +113,21 @@ std::unique_ptr<mesh::Mesh> buildMesh(const io::Deck& deck) {
     return m;
 }
 
-CaseSetup setupCase(const io::Deck& deck) {
+CaseSetup setupCase(const io::Deck& deck, const mesh::Communicator& comm) {
     const DeckNode root = deck.root();
     CaseSetup c;
     c.name = root["case"].string();
     c.outputDirectory = deck.resolve(root["output"]["directory"].string());
     c.mesh = buildMesh(deck);
+    c.meshIdentity = io::meshIdentity(*c.mesh);
+    if (comm.parallel()) {
+        try {
+            c.mesh = std::make_unique<mesh::Mesh>(mesh::distribute(std::move(*c.mesh), comm));
+        } catch (const mesh::MeshError& e) {
+            throw root["mesh"].error(std::string("cannot be partitioned: ") + e.what(),
+                                     "a mesh with at least as many cells as ranks");
+        }
+    }
     const mesh::Mesh& m = *c.mesh;
 
     // ---- physics and numerics

@@ -8,6 +8,7 @@
 #include "solver/flow/BoundaryConditions.hpp"
 #include "solver/flow/Forces.hpp"
 #include "solver/flow/IncompressibleFlow.hpp"
+#include "solver/io/Checkpoint.hpp"
 #include "solver/io/Deck.hpp"
 
 #include <filesystem>
@@ -26,7 +27,8 @@ struct LineProbe {
 struct CaseSetup {
     std::string name;
     std::filesystem::path outputDirectory;
-    std::unique_ptr<mesh::Mesh> mesh;
+    std::unique_ptr<mesh::Mesh> mesh; ///< this rank's part (the whole mesh on one rank)
+    io::MeshIdentity meshIdentity;    ///< of the whole mesh, whatever the number of ranks
     flow::FlowSettings flow;
     bool transient = false;
     int maxIterations = 1000;
@@ -44,8 +46,9 @@ struct CaseSetup {
 /// the mesh keys; mesh::MeshError messages are carried inside).
 std::unique_ptr<mesh::Mesh> buildMesh(const io::Deck& deck);
 
-/// Everything but the flow fields; validates boundary conditions against the mesh.
-CaseSetup setupCase(const io::Deck& deck);
+/// Everything but the flow fields; validates boundary conditions against the mesh. The
+/// mesh is built whole on every rank of `comm`, then partitioned (mesh::distribute).
+CaseSetup setupCase(const io::Deck& deck, const mesh::Communicator& comm = {});
 
 /// Creates the solver with boundary conditions and initial fields applied.
 std::unique_ptr<flow::IncompressibleFlow> makeFlow(const io::Deck& deck, const CaseSetup& setup);

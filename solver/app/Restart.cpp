@@ -47,7 +47,7 @@ const char* algorithmName(flow::Algorithm a) {
 io::CheckpointData makeCheckpoint(const flow::IncompressibleFlow& fl, const CaseSetup& c,
                                   const RunLoopState& loop) {
     io::CheckpointData d;
-    d.mesh = io::meshIdentity(*c.mesh);
+    d.mesh = c.meshIdentity;
     d.transient = c.transient;
     d.algorithm = algorithmName(c.flow.algorithm);
     const flow::FlowState st = fl.state();
@@ -76,7 +76,7 @@ io::CheckpointData makeCheckpoint(const flow::IncompressibleFlow& fl, const Case
 io::CheckpointData loadCheckpoint(const std::filesystem::path& file, const CaseSetup& c) {
     io::CheckpointData d = io::readCheckpoint(file);
     const std::string where = "checkpoint '" + file.string() + "': ";
-    const io::MeshIdentity here = io::meshIdentity(*c.mesh);
+    const io::MeshIdentity& here = c.meshIdentity;
     if (!(d.mesh == here))
         throw io::CheckpointError(where + "written on a different mesh (" + io::describe(d.mesh) +
                                   ") than the case's (" + io::describe(here) + ")");
