@@ -86,8 +86,7 @@ Mesh extractPart(const Mesh& whole, const std::vector<int>& part, const Communic
         loc[c] = m.nCells + static_cast<Label>(k);
         m.globalCell.push_back(c);
         if (m.halo.neighbours.empty() || m.halo.neighbours.back() != r) {
-            if (!m.halo.neighbours.empty())
-                m.halo.recvOffsets.push_back(static_cast<Label>(k));
+            if (!m.halo.neighbours.empty()) m.halo.recvOffsets.push_back(static_cast<Label>(k));
             m.halo.neighbours.push_back(r);
         }
     }
@@ -103,7 +102,8 @@ Mesh extractPart(const Mesh& whole, const std::vector<int>& part, const Communic
     // ---- faces. A processor face whose global owner is a ghost is stored reversed, so the
     // local cell owns it. Of a periodic face the stored side is the one touching the local
     // owner: the partner (shadow) face when reversed.
-    std::vector<int> cycPair(static_cast<std::size_t>(niG), -1), cycSlot(static_cast<std::size_t>(niG), -1);
+    std::vector<int> cycPair(static_cast<std::size_t>(niG), -1),
+        cycSlot(static_cast<std::size_t>(niG), -1);
     for (std::size_t p = 0; p < whole.cyclics.size(); ++p)
         for (std::size_t k = 0; k < whole.cyclics[p].faces.size(); ++k) {
             cycPair[whole.cyclics[p].faces[k]] = static_cast<int>(p);
@@ -129,7 +129,9 @@ Mesh extractPart(const Mesh& whole, const std::vector<int>& part, const Communic
                         bool flip) {
         const std::size_t at = m.facePoints.size();
         for (Label p : pts) m.facePoints.push_back(p); // global ids; renumbered below
-        if (reversed) std::reverse(m.facePoints.begin() + static_cast<std::ptrdiff_t>(at), m.facePoints.end());
+        if (reversed)
+            std::reverse(m.facePoints.begin() + static_cast<std::ptrdiff_t>(at),
+                         m.facePoints.end());
         m.faceOffsets.push_back(static_cast<Label>(m.facePoints.size()));
         m.owner.push_back(own);
         m.globalFace.push_back(global);
@@ -145,8 +147,9 @@ Mesh extractPart(const Mesh& whole, const std::vector<int>& part, const Communic
         } else {
             const auto& wc = whole.cyclics[static_cast<std::size_t>(cp)];
             const auto k = static_cast<std::size_t>(cycSlot[lf.global]);
-            std::span<const Label> shadow(wc.shadowPoints.data() + wc.shadowOffsets[k],
-                                          static_cast<std::size_t>(wc.shadowOffsets[k + 1] - wc.shadowOffsets[k]));
+            std::span<const Label> shadow(
+                wc.shadowPoints.data() + wc.shadowOffsets[k],
+                static_cast<std::size_t>(wc.shadowOffsets[k + 1] - wc.shadowOffsets[k]));
             auto stored = whole.face(lf.global);
             auto& lc = m.cyclics[static_cast<std::size_t>(cp)];
             pushFace(lf.flip ? shadow : stored, false, lf.own, lf.global, lf.flip);
@@ -161,7 +164,8 @@ Mesh extractPart(const Mesh& whole, const std::vector<int>& part, const Communic
     for (const auto& wp : whole.patches) {
         Patch p{wp.name, wp.type, m.nFaces(), 0};
         for (Label f = wp.start; f < wp.start + wp.size; ++f)
-            if (part[whole.owner[f]] == me) pushFace(whole.face(f), false, loc[whole.owner[f]], f, false);
+            if (part[whole.owner[f]] == me)
+                pushFace(whole.face(f), false, loc[whole.owner[f]], f, false);
         p.size = m.nFaces() - p.start;
         m.patches.push_back(p);
     }

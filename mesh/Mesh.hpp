@@ -64,8 +64,8 @@ public:
     std::vector<Label> facePoints;
     std::vector<Label> owner;     ///< size nFaces
     std::vector<Label> neighbour; ///< size nInternalFaces
-    Label nCells = 0;      ///< cells this rank owns (all cells in a serial run)
-    Label nGhostCells = 0; ///< one layer of other ranks' cells, stored after the owned ones
+    Label nCells = 0;             ///< cells this rank owns (all cells in a serial run)
+    Label nGhostCells = 0;        ///< one layer of other ranks' cells, stored after the owned ones
     std::vector<Patch> patches;
     std::vector<CellZone> zones;
     std::vector<CyclicPair> cyclics;

@@ -74,8 +74,7 @@ void Halo::exchangeBytes(char* data, std::size_t bytes) const {
     for (std::size_t i = 0; i < nn; ++i) {
         const std::size_t first = static_cast<std::size_t>(firstGhost + recvOffsets[i]);
         const int count = static_cast<int>((recvOffsets[i + 1] - recvOffsets[i]) * bytes);
-        MPI_Irecv(data + first * bytes, count, MPI_BYTE, neighbours[i], tag, comm,
-                  &requests_[i]);
+        MPI_Irecv(data + first * bytes, count, MPI_BYTE, neighbours[i], tag, comm, &requests_[i]);
     }
     for (std::size_t k = 0; k < sendCells.size(); ++k)
         std::memcpy(sendBuffer_.data() + k * bytes,

@@ -50,11 +50,11 @@ private:
 /// order.
 class Halo {
 public:
-    std::vector<int> neighbours;          ///< ranks, increasing
-    std::vector<Label> sendOffsets{0};    ///< per neighbour into sendCells
-    std::vector<Label> sendCells;         ///< owned cells to send
-    std::vector<Label> recvOffsets{0};    ///< per neighbour, relative to firstGhost
-    Label firstGhost = 0;                 ///< = Mesh::nCells
+    std::vector<int> neighbours;       ///< ranks, increasing
+    std::vector<Label> sendOffsets{0}; ///< per neighbour into sendCells
+    std::vector<Label> sendCells;      ///< owned cells to send
+    std::vector<Label> recvOffsets{0}; ///< per neighbour, relative to firstGhost
+    Label firstGhost = 0;              ///< = Mesh::nCells
     MPI_Comm comm = MPI_COMM_SELF;
 
     bool empty() const { return neighbours.empty(); }

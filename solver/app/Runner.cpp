@@ -32,7 +32,7 @@ double kineticEnergy(const flow::IncompressibleFlow& fl) {
     double e = 0;
     const auto& m = fl.mesh();
     for (core::Label c = 0; c < m.nCells; ++c) e += 0.5 * fl.U.cells[c].squaredNorm() * m.V[c];
-    return e;
+    return m.comm.sum(e);
 }
 
 io::Json vec(const Vec3& v) {
@@ -98,6 +98,7 @@ public:
         : c_(c), fl_(fl), fields_(c.outputDirectory, "fields"),
           surfaces_(c.outputDirectory, "surfaces"), locator_(*c.mesh) {
         const bool restart = restartIteration >= 0;
+        if (!c.mesh->comm.master()) return; // histories are written by rank 0
         // residuals.csv is by iteration or step, forces.csv and the series by iteration or time
         const double restartAt = c.transient ? restartTime : double(restartIteration);
         const auto mode = restart ? io::CsvWriter::Mode::append : io::CsvWriter::Mode::truncate;
@@ -126,6 +127,10 @@ public:
     }
 
     void history(int it, double t, const flow::Residuals& r) {
+        // forces are reductions: every rank computes them, rank 0 writes
+        std::vector<flow::ForceResult> f;
+        for (const auto& g : c_.forces) f.push_back(flow::computeForces(fl_, g));
+        if (!residuals_) return;
         if (c_.transient)
             residuals_->row({double(it), t, r.Ux, r.Uy, r.Uz, r.p, r.continuity,
                              double(r.iterationsU), double(r.iterationsP)});
@@ -134,16 +139,16 @@ public:
                              double(r.iterationsP)});
         if (forces_) {
             std::vector<double> row{c_.transient ? t : double(it)};
-            for (const auto& g : c_.forces) {
-                const auto f = flow::computeForces(fl_, g);
-                for (const Vec3& v : {f.force(), f.pressure, f.viscous, f.moment(), f.coefficient})
+            for (const auto& fg : f)
+                for (const Vec3& v :
+                     {fg.force(), fg.pressure, fg.viscous, fg.moment(), fg.coefficient})
                     row.insert(row.end(), {v.x(), v.y(), v.z()});
-            }
             forces_->row(row);
         }
     }
 
     void fields(double t, int index) {
+        if (c_.mesh->comm.parallel()) return; // parallel VTK pieces: in progress
         const auto ps = fl_.staticPressureCells();
         std::vector<double> prgh(fl_.p.cells.size());
         for (std::size_t i = 0; i < prgh.size(); ++i)
@@ -167,19 +172,43 @@ public:
 
     void lines() {
         if (c_.lines.empty()) return;
-        fs::create_directories(c_.outputDirectory / "lines");
+        const auto& comm = c_.mesh->comm;
+        if (comm.master()) fs::create_directories(c_.outputDirectory / "lines");
         core::GradientScheme grad(*c_.mesh, fl_.settings().gradient);
         const auto gU = grad(fl_.U);
         const auto gp = grad(fl_.p);
         for (const auto& l : c_.lines) {
-            const fs::path file = c_.outputDirectory / "lines" / (l.name + ".csv");
-            io::CsvWriter w(file, {"distance", "x", "y", "z", "Ux", "Uy", "Uz", "p"});
-            for (const Vec3& x : core::linePoints(l.start, l.end, l.points)) {
+            // each point is sampled by the rank holding the nearest cell or wall face
+            const auto points = core::linePoints(l.start, l.end, l.points);
+            std::vector<double> values(4 * points.size());
+            for (std::size_t i = 0; i < points.size(); ++i) {
+                const Vec3& x = points[i];
                 const Vec3 u = core::sampleAt(locator_, fl_.U, gU, x);
                 const double pk = core::sampleAt(locator_, fl_.p, gp, x);
                 const auto& s = fl_.settings();
                 const double p = s.density * (pk + s.gravity.dot(x - s.referencePoint));
-                w.row({(x - l.start).norm(), x.x(), x.y(), x.z(), u.x(), u.y(), u.z(), p});
+                if (comm.parallel()) {
+                    // the rank with the nearest candidate; equally near: the smallest key,
+                    // as PointLocator::find chooses within a rank
+                    const auto hit = locator_.find(x);
+                    const double best = comm.min(hit.distance);
+                    const bool near = hit.distance <= best * (1 + 1e-10);
+                    const double key = near ? static_cast<double>(hit.key) : 1e300;
+                    if (comm.min(key) != key || !near) continue;
+                }
+                values[4 * i] = u.x();
+                values[4 * i + 1] = u.y();
+                values[4 * i + 2] = u.z();
+                values[4 * i + 3] = p;
+            }
+            comm.sum(values.data(), static_cast<int>(values.size()));
+            if (!comm.master()) continue;
+            const fs::path file = c_.outputDirectory / "lines" / (l.name + ".csv");
+            io::CsvWriter w(file, {"distance", "x", "y", "z", "Ux", "Uy", "Uz", "p"});
+            for (std::size_t i = 0; i < points.size(); ++i) {
+                const Vec3& x = points[i];
+                w.row({(x - l.start).norm(), x.x(), x.y(), x.z(), values[4 * i], values[4 * i + 1],
+                       values[4 * i + 2], values[4 * i + 3]});
             }
         }
     }
@@ -214,9 +243,11 @@ RunResult runCase(const io::Deck& deck, CaseSetup& c, int threads, std::ostream&
                   const io::CheckpointData* restart) {
     const auto t0 = Clock::now();
     auto fl = makeFlow(deck, c);
+    const mesh::Communicator& comm = c.mesh->comm;
     RunLoopState loop;
     if (restart) loop = applyCheckpoint(*restart, *fl);
-    fs::create_directories(c.outputDirectory);
+    if (comm.master()) fs::create_directories(c.outputDirectory);
+    if (comm.parallel()) MPI_Barrier(comm.comm());
     Outputs outputs(c, *fl, restart ? loop.iteration : -1, fl->time());
     const double energy0 = restart ? loop.kineticEnergyInitial : kineticEnergy(*fl);
 
@@ -230,6 +261,7 @@ RunResult runCase(const io::Deck& deck, CaseSetup& c, int threads, std::ostream&
     auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
 
     auto progress = [&](bool force) {
+        if (!comm.master()) return;
         const double now = elapsed();
         if (!force && now - lastPrint < (tty ? 0.2 : 5.0)) return;
         const bool finished = force;
@@ -263,7 +295,7 @@ RunResult runCase(const io::Deck& deck, CaseSetup& c, int threads, std::ostream&
     auto diverged = [&] {
         const bool nonFinite = !std::isfinite(r.max());
         const bool blowUp = firstMax > 0 && r.max() > 1e6 * std::max(firstMax, 1e-12);
-        return nonFinite || blowUp || !fl->U.cells[0].allFinite();
+        return comm.any(nonFinite || blowUp || !fl->U.cells[0].allFinite());
     };
 
     std::string where;
@@ -347,7 +379,7 @@ RunResult runCase(const io::Deck& deck, CaseSetup& c, int threads, std::ostream&
             if (c.writeEvery > 0 && it % c.writeEvery == 0) outputs.fields(it, ++written);
         }
         if (c.checkpointInterval > 0 && it % c.checkpointInterval == 0) checkpoint(it);
-        if (interruptRequested) {
+        if (comm.any(interruptRequested)) { // every rank stops after the same iteration
             result = {4, "interrupted"};
             break;
         }
@@ -355,7 +387,7 @@ RunResult runCase(const io::Deck& deck, CaseSetup& c, int threads, std::ostream&
     if (result.status.empty()) result = {0, "max_iterations"};
     it = lastStarted; // the loop may have run out (it = maxIt + 1) or never started
     progress(true);
-    if (tty) out << "\n";
+    if (tty && comm.master()) out << "\n";
 
     outputs.fields(c.transient ? fl->time() : it, ++written);
     outputs.lines();
@@ -372,8 +404,8 @@ RunResult runCase(const io::Deck& deck, CaseSetup& c, int threads, std::ostream&
         s["iterations"] = it;
     }
     s["wall_time_s"] = elapsed();
-    s["cells"] = c.mesh->nCells;
-    s["ranks"] = 1;
+    s["cells"] = c.mesh->nGlobalCells;
+    s["ranks"] = comm.size();
     s["threads"] = threads;
     io::Json res = io::Json::object();
     res["Ux"] = r.Ux;
@@ -390,8 +422,8 @@ RunResult runCase(const io::Deck& deck, CaseSetup& c, int threads, std::ostream&
     s["forces"] = outputs.forcesJson();
     s["bodies"] = io::Json::array();
     if (!where.empty()) s["diverged_at"] = where;
-    io::writeJsonAtomically(c.outputDirectory / "summary.json", s);
-    if (result.exitCode == 3)
+    if (comm.master()) io::writeJsonAtomically(c.outputDirectory / "summary.json", s);
+    if (result.exitCode == 3 && comm.master())
         out << "freerun: diverged at iteration " << it << ": " << where
             << "; the last good state is written to " << c.outputDirectory.string() << "\n";
     return result;

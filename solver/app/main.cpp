@@ -11,7 +11,9 @@
 #include "solver/io/DeckSchema.hpp"
 #include "solver/io/VtkWriter.hpp"
 
+#include <cerrno>
 #include <csignal>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <iostream>
@@ -26,7 +28,8 @@ namespace {
 const char* kUsage = R"(freerun: incompressible RANS flow and 6-DOF motion of underwater vehicles
 
 usage:
-  freerun run   CASE.yaml [--threads T] [--set key.path=value ...] [--restart FILE]
+  freerun run   CASE.yaml [--np N] [--threads T] [--set key.path=value ...] [--restart FILE]
+  mpirun -np N freerun run CASE.yaml ...
   freerun check CASE.yaml [--set key.path=value ...]
   freerun mesh  CASE.yaml [--set key.path=value ...] [--openfoam DIR]
   freerun deck-reference          print the deck reference (docs/deck-reference.md)
@@ -44,7 +47,10 @@ commands:
 options:
   --set key.path=value   override a deck value (repeatable), type-checked like the deck,
                          e.g. --set fluid.kinematic_viscosity=1e-3 --set mesh.cells=[64,64,1]
-  --threads T            OpenMP threads (default: OMP_NUM_THREADS or all cores)
+  --np N                 (run, check) N MPI ranks: freerun starts itself under mpirun
+                         (as root with --allow-run-as-root); the same as
+                         mpirun -np N freerun run ...; the mesh is partitioned by METIS
+  --threads T            OpenMP threads per rank (default: OMP_NUM_THREADS or all cores)
   --restart FILE         (run) continue from a checkpoint.h5 written by an earlier run of
                          this case on the same mesh and in the same mode (steady/transient):
                          the iteration/step count continues, residuals.csv and forces.csv
@@ -61,6 +67,7 @@ struct Args {
     std::string deck;
     std::vector<std::string> overrides;
     int threads = 0;
+    int np = 0;
     std::string openfoamDir;
     std::string restart;
 };
@@ -78,6 +85,15 @@ Args parse(int argc, char** argv) {
             if (i + 1 >= v.size()) throw UsageError(std::string(opt) + " needs a value");
             return v[++i];
         };
+        auto count = [&](const char* opt, long most) {
+            const std::string t = value(opt);
+            char* end = nullptr;
+            const long n = std::strtol(t.c_str(), &end, 10);
+            if (!end || *end || n < 1 || n > most)
+                throw UsageError(std::string(opt) + ": found '" + t +
+                                 "', expected a whole number >= 1");
+            return static_cast<int>(n);
+        };
         if (s == "--help" || s == "-h") {
             a.command = "--help";
             return a;
@@ -90,14 +106,11 @@ Args parse(int argc, char** argv) {
             a.overrides.push_back(value("--set"));
         else if (s.rfind("--set=", 0) == 0)
             a.overrides.push_back(s.substr(6));
-        else if (s == "--threads") {
-            const std::string t = value("--threads");
-            char* end = nullptr;
-            const long n = std::strtol(t.c_str(), &end, 10);
-            if (!end || *end || n < 1 || n > 4096)
-                throw UsageError("--threads: found '" + t + "', expected a whole number >= 1");
-            a.threads = static_cast<int>(n);
-        } else if (s == "--restart")
+        else if (s == "--threads")
+            a.threads = count("--threads", 4096);
+        else if (s == "--np")
+            a.np = count("--np", 65536);
+        else if (s == "--restart")
             a.restart = value("--restart");
         else if (s == "--openfoam")
             a.openfoamDir = value("--openfoam");
@@ -117,13 +130,49 @@ void onSignal(int) {
     freerun::app::interruptRequested = true;
 }
 
-int runCommand(const Args& a) {
+// Started by mpirun (Open MPI, or any launcher speaking PMI)?
+bool launchedByMpi() {
+    return std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMI_SIZE") ||
+           std::getenv("PMIX_RANK");
+}
+
+// `--np N` outside mpirun: replace this process by `mpirun -np N <this program> <args>`
+// without --np; mpirun returns the ranks' exit code.
+[[noreturn]] void relaunchUnderMpirun(int np, int argc, char** argv) {
+    std::vector<std::string> args{"mpirun"};
+    if (geteuid() == 0) args.push_back("--allow-run-as-root");
+    args.insert(args.end(), {"--oversubscribe", "-np", std::to_string(np)});
+    char self[4096];
+    const ssize_t len = readlink("/proc/self/exe", self, sizeof self - 1);
+    args.push_back(len > 0 ? std::string(self, static_cast<std::size_t>(len)) : argv[0]);
+    for (int i = 1; i < argc; ++i) {
+        const std::string s = argv[i];
+        if (s == "--np") {
+            ++i;
+            continue;
+        }
+        args.push_back(s);
+    }
+    std::vector<char*> cargs;
+    for (auto& s : args) cargs.push_back(s.data());
+    cargs.push_back(nullptr);
+    std::cout.flush();
+    execvp("mpirun", cargs.data());
+    throw std::runtime_error(std::string("--np: cannot start mpirun: ") + std::strerror(errno) +
+                             " (install openmpi-bin)");
+}
+
+int runCommand(const Args& a, const freerun::mesh::Communicator& world) {
     using namespace freerun;
     if (a.deck.empty()) throw UsageError("'" + a.command + "' needs a case deck (CASE.yaml)");
     if (!a.restart.empty() && a.command != "run")
         throw UsageError("--restart is an option of 'run' only");
+    if (a.np > 0 && a.np != world.size())
+        throw UsageError("--np " + std::to_string(a.np) + " under an MPI launch of " +
+                         std::to_string(world.size()) + " ranks");
     const io::Deck deck = io::Deck::load(a.deck, a.overrides);
     if (a.command == "mesh") {
+        if (!world.master()) return 0; // a serial tool: rank 0 does it
         auto m = app::buildMesh(deck);
         const auto q = mesh::assessQuality(*m);
         std::cout << mesh::formatQualityReport(q);
@@ -139,11 +188,14 @@ int runCommand(const Args& a) {
         }
         return 0;
     }
-    app::CaseSetup setup = app::setupCase(deck);
+    app::CaseSetup setup = app::setupCase(deck, world);
     if (a.command == "check") {
         std::cout << deck.resolvedYaml() << "\n";
-        std::cout << "# mesh: " << setup.mesh->nCells << " cells, " << setup.mesh->nFaces()
-                  << " faces, " << setup.mesh->patches.size() << " patches\n";
+        std::cout << "# mesh: " << setup.mesh->nGlobalCells << " cells, "
+                  << setup.mesh->nGlobalFaces << " faces, " << setup.mesh->patches.size()
+                  << " patches";
+        if (world.parallel()) std::cout << ", " << world.size() << " ranks";
+        std::cout << "\n";
         std::cout << "# deck OK\n";
         return 0;
     }
@@ -154,9 +206,10 @@ int runCommand(const Args& a) {
     if (a.threads > 0) omp_set_num_threads(a.threads);
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);
-    std::cout << "freerun: case " << setup.name << ", " << setup.mesh->nCells << " cells, "
-              << (setup.transient ? "transient" : "steady") << ", results in "
-              << setup.outputDirectory.string() << "\n";
+    std::cout << "freerun: case " << setup.name << ", " << setup.mesh->nGlobalCells << " cells, "
+              << (setup.transient ? "transient" : "steady");
+    if (world.parallel()) std::cout << ", " << world.size() << " ranks";
+    std::cout << ", results in " << setup.outputDirectory.string() << "\n";
     if (restart)
         std::cout << "freerun: restarting from " << a.restart << " after "
                   << (setup.transient ? "step " : "iteration ") << restart->iteration
@@ -172,8 +225,19 @@ int runCommand(const Args& a) {
 
 int main(int argc, char** argv) {
     using namespace freerun;
+    mesh::Communicator world;
     try {
         const Args a = parse(argc, argv);
+        if (launchedByMpi()) {
+            world = mesh::Communicator(MPI_COMM_WORLD);
+            // one voice: rank 0 prints; errors of bad input are the same on every rank
+            if (!world.master()) {
+                std::cout.setstate(std::ios::failbit);
+                std::cerr.setstate(std::ios::failbit);
+            }
+        } else if (a.np > 1 && (a.command == "run" || a.command == "check")) {
+            relaunchUnderMpirun(a.np, argc, argv);
+        }
         if (a.command.empty() || a.command == "--help" || a.command == "help") {
             std::cout << kUsage;
             return a.command.empty() ? 2 : 0;
@@ -188,7 +252,7 @@ int main(int argc, char** argv) {
         }
         if (a.command != "run" && a.command != "check" && a.command != "mesh")
             throw UsageError("unknown command '" + a.command + "' (expected run, check or mesh)");
-        return runCommand(a);
+        return runCommand(a, world);
     } catch (const UsageError& e) {
         std::cerr << "freerun: " << e.what() << "\n(see freerun --help)\n";
         return 2;
@@ -202,6 +266,12 @@ int main(int argc, char** argv) {
         std::cerr << "freerun: mesh error: " << e.what() << "\n";
         return 2;
     } catch (const std::exception& e) {
+        if (world.parallel()) {
+            // may have happened on this rank alone, while the others wait in a collective
+            std::cerr.clear();
+            std::cerr << "freerun: error on rank " << world.rank() << ": " << e.what() << "\n";
+            MPI_Abort(MPI_COMM_WORLD, 1);
+        }
         std::cerr << "freerun: error: " << e.what() << "\n";
         return 1;
     }

@@ -1,6 +1,8 @@
 #pragma once
 // Cell-centred fields with their boundary-face values and per-patch boundary conditions.
 //
+// Cell values cover the owned cells and, after updateGhosts(), the ghost layer: face loops
+// read both sides of a processor face from it.
 // Boundary values live in one contiguous array indexed by (face - nInternalFaces), so a
 // patch is the slice [patch.start - nInternal, + patch.size). Each patch carries one
 // condition kind; operators switch on the kind once per patch, never per face.
@@ -32,7 +34,8 @@ template <class T> class VolField {
 public:
     VolField() = default;
     VolField(std::string name, const Mesh& mesh, const T& init = zero<T>())
-        : name_(std::move(name)), mesh_(&mesh), cells(static_cast<std::size_t>(mesh.nCells), init),
+        : name_(std::move(name)), mesh_(&mesh),
+          cells(static_cast<std::size_t>(mesh.nCellsWithGhosts()), init),
           boundary(static_cast<std::size_t>(mesh.nFaces() - mesh.nInternalFaces()), init),
           patches(mesh.patches.size()) {
         for (std::size_t p = 0; p < mesh.patches.size(); ++p) {
@@ -44,7 +47,7 @@ public:
     const std::string& name() const { return name_; }
     const Mesh& mesh() const { return *mesh_; }
 
-    std::vector<T> cells;    ///< one value per cell
+    std::vector<T> cells;    ///< one value per cell, owned then ghost (Mesh::nCellsWithGhosts)
     std::vector<T> boundary; ///< one value per boundary face
     std::vector<PatchField<T>> patches;
 
@@ -58,6 +61,9 @@ public:
         patches[p].kind = kind;
         patches[p].value.assign(static_cast<std::size_t>(mesh_->patches[p].size), value);
     }
+
+    /// Refreshes the ghost cells from their owners (after the owned values changed).
+    void updateGhosts() { mesh_->halo.exchange(cells); }
 
     /// Recomputes boundary-face values from the cells and the conditions. `phi` (face
     /// fluxes over all faces, may be null) decides inflow/outflow for inletOutlet.

@@ -41,7 +41,7 @@ GradientScheme::GradientScheme(const Mesh& m, GradientMethod method, GradientLim
         const Vec3& d = m.delta[f];
         const Eigen::Matrix3d dd = d * d.transpose() / (weighted ? d.squaredNorm() : 1.0);
         G[m.owner[f]] += dd;
-        G[m.neighbour[f]] += dd;
+        if (m.neighbour[f] < m.nCells) G[m.neighbour[f]] += dd;
     }
     for (const auto& p : m.patches) {
         if (p.type == mesh::PatchType::empty) continue;
@@ -83,7 +83,7 @@ std::vector<typename GradType<T>::type> GradientScheme::operator()(const VolFiel
     const Mesh& m = *mesh_;
     const Label nc = m.nCells;
     const Label ni = m.nInternalFaces();
-    std::vector<G> g(static_cast<std::size_t>(nc));
+    std::vector<G> g(static_cast<std::size_t>(m.nCellsWithGhosts()), G::Zero());
     const auto& x = fld.cells;
     const bool project2D = emptyNormal_.squaredNorm() > 0;
     auto emptyFace = [&](Label f) {
@@ -134,6 +134,7 @@ std::vector<typename GradType<T>::type> GradientScheme::operator()(const VolFiel
         }
     }
     if (limiter_ != GradientLimiter::none) limit(fld, g);
+    m.halo.exchange(g); // face loops use the gradient on both sides of processor faces
     return g;
 }
 

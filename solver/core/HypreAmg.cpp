@@ -6,23 +6,9 @@
 #include <mpi.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <numeric>
 
 namespace freerun::core {
-
-void ensureMpi() {
-    int started = 0;
-    MPI_Initialized(&started);
-    if (started) return;
-    int provided = 0;
-    MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
-    std::atexit([] {
-        int finished = 0;
-        MPI_Finalized(&finished);
-        if (!finished) MPI_Finalize();
-    });
-}
 
 namespace {
 
@@ -37,48 +23,72 @@ struct HypreSystem {
     }
 };
 
-// The LDU matrix as CSR rows: the diagonal first, then the face couplings.
-void assemble(const LduMatrix& L, HypreSystem& sys, const std::vector<double>& rhs) {
+// The LDU matrix as CSR rows of this rank: the diagonal first, then the face couplings.
+// Rows are numbered contiguously by rank (rank r owns [first_r, first_r + nCells_r)); a
+// ghost's column is its owner's row number, fetched through the halo.
+struct RowNumbering {
+    HYPRE_BigInt first = 0, last = -1;
+    std::vector<HYPRE_BigInt> rows; ///< owned rows
+    std::vector<HYPRE_BigInt> cols; ///< per local cell, owned and ghost
+};
+
+RowNumbering numberRows(const Mesh& m) {
+    RowNumbering rn;
+    long long n = m.nCells, before = 0;
+    if (m.comm.parallel()) MPI_Exscan(&n, &before, 1, MPI_LONG_LONG, MPI_SUM, m.comm.comm());
+    if (m.comm.rank() == 0) before = 0;
+    rn.first = static_cast<HYPRE_BigInt>(before);
+    rn.last = rn.first + static_cast<HYPRE_BigInt>(n) - 1;
+    std::vector<double> id(static_cast<std::size_t>(m.nCellsWithGhosts()));
+    for (Label c = 0; c < m.nCells; ++c) id[c] = static_cast<double>(rn.first + c);
+    m.halo.exchange(id); // exact: row numbers are far below 2^53
+    rn.cols.assign(id.begin(), id.end());
+    rn.rows.assign(rn.cols.begin(), rn.cols.begin() + m.nCells);
+    return rn;
+}
+
+void assemble(const LduMatrix& L, HypreSystem& sys, const std::vector<double>& rhs,
+              const RowNumbering& rn) {
     const Mesh& m = L.mesh();
-    const HYPRE_BigInt n = static_cast<HYPRE_BigInt>(L.diag.size());
+    const MPI_Comm comm = m.comm.comm();
+    const Label n = m.nCells;
     std::vector<HYPRE_Int> rowSize(static_cast<std::size_t>(n), 1);
     for (Label f = 0; f < m.nInternalFaces(); ++f) {
         ++rowSize[m.owner[f]];
-        ++rowSize[m.neighbour[f]];
+        if (m.neighbour[f] < n) ++rowSize[m.neighbour[f]];
     }
     std::vector<HYPRE_Int> start(static_cast<std::size_t>(n) + 1, 0);
-    for (HYPRE_BigInt r = 0; r < n; ++r) start[r + 1] = start[r] + rowSize[r];
+    for (Label r = 0; r < n; ++r) start[r + 1] = start[r] + rowSize[r];
     std::vector<HYPRE_BigInt> cols(static_cast<std::size_t>(start[n]));
     std::vector<double> vals(cols.size());
     std::vector<HYPRE_Int> fill(start.begin(), start.end() - 1);
-    for (HYPRE_BigInt r = 0; r < n; ++r) {
-        cols[fill[r]] = r;
+    for (Label r = 0; r < n; ++r) {
+        cols[fill[r]] = rn.cols[r];
         vals[fill[r]++] = L.diag[r];
     }
     for (Label f = 0; f < m.nInternalFaces(); ++f) {
         const Label o = m.owner[f], nb = m.neighbour[f];
-        cols[fill[o]] = nb;
+        cols[fill[o]] = rn.cols[nb];
         vals[fill[o]++] = L.upper[f];
-        cols[fill[nb]] = o;
+        if (nb >= n) continue;
+        cols[fill[nb]] = rn.cols[o];
         vals[fill[nb]++] = L.lower[f];
     }
-    std::vector<HYPRE_BigInt> rows(static_cast<std::size_t>(n));
-    std::iota(rows.begin(), rows.end(), 0);
 
-    HYPRE_IJMatrixCreate(MPI_COMM_WORLD, 0, n - 1, 0, n - 1, &sys.A);
+    HYPRE_IJMatrixCreate(comm, rn.first, rn.last, rn.first, rn.last, &sys.A);
     HYPRE_IJMatrixSetObjectType(sys.A, HYPRE_PARCSR);
     HYPRE_IJMatrixSetRowSizes(sys.A, rowSize.data());
     HYPRE_IJMatrixInitialize(sys.A);
-    HYPRE_IJMatrixSetValues(sys.A, static_cast<HYPRE_Int>(n), rowSize.data(), rows.data(),
+    HYPRE_IJMatrixSetValues(sys.A, static_cast<HYPRE_Int>(n), rowSize.data(), rn.rows.data(),
                             cols.data(), vals.data());
     HYPRE_IJMatrixAssemble(sys.A);
 
     const std::vector<double> zero(static_cast<std::size_t>(n), 0.0);
     for (auto [vec, values] : {std::pair{&sys.b, &rhs}, std::pair{&sys.x, &zero}}) {
-        HYPRE_IJVectorCreate(MPI_COMM_WORLD, 0, n - 1, vec);
+        HYPRE_IJVectorCreate(comm, rn.first, rn.last, vec);
         HYPRE_IJVectorSetObjectType(*vec, HYPRE_PARCSR);
         HYPRE_IJVectorInitialize(*vec);
-        HYPRE_IJVectorSetValues(*vec, static_cast<HYPRE_Int>(n), rows.data(), values->data());
+        HYPRE_IJVectorSetValues(*vec, static_cast<HYPRE_Int>(n), rn.rows.data(), values->data());
         HYPRE_IJVectorAssemble(*vec);
     }
 }
@@ -106,15 +116,19 @@ HYPRE_Solver makeAmg(bool threeD) {
 
 SolverStats solveHypreAmg(const LduMatrix& A, std::vector<double>& x, const std::vector<double>& b,
                           const SolverSettings& s) {
-    ensureMpi();
-    const std::size_t n = x.size();
+    mesh::ensureMpi();
+    const Mesh& m = A.mesh();
+    const MPI_Comm comm = m.comm.comm();
+    const auto n = static_cast<std::size_t>(m.nCells);
+    x.resize(static_cast<std::size_t>(m.nCellsWithGhosts()));
     SolverStats st;
     std::vector<double> Ax(n), r(n);
+    m.halo.exchange(x);
     A.multiply(x, Ax);
     for (std::size_t c = 0; c < n; ++c) r[c] = b[c] - Ax[c];
     const double norm = residualNorm(A, x, b, Ax);
-    st.initialResidual = st.finalResidual = sumMag(r) / norm;
-    if (n == 0 || st.initialResidual < s.tolerance) {
+    st.initialResidual = st.finalResidual = sumMag(m, r) / norm;
+    if (st.initialResidual < s.tolerance) {
         st.converged = true;
         return st;
     }
@@ -122,7 +136,8 @@ SolverStats solveHypreAmg(const LduMatrix& A, std::vector<double>& x, const std:
     // relative to the initial residual; the absolute one bounds the normalised residual
     // (sum |r| <= sqrt(n) |r|_2).
     HypreSystem sys;
-    assemble(A, sys, r);
+    const RowNumbering rn = numberRows(m);
+    assemble(A, sys, r, rn);
     HYPRE_ParCSRMatrix parA;
     HYPRE_ParVector parB, parX;
     HYPRE_IJMatrixGetObject(sys.A, reinterpret_cast<void**>(&parA));
@@ -131,10 +146,11 @@ SolverStats solveHypreAmg(const LduMatrix& A, std::vector<double>& x, const std:
     const bool threeD = A.mesh().dimension == 3;
     HYPRE_Solver amg = makeAmg(threeD);
     HYPRE_Solver krylov;
-    const double atol = s.tolerance * norm / std::sqrt(static_cast<double>(n));
+    const double nGlobal = static_cast<double>(m.comm.sum(static_cast<std::int64_t>(n)));
+    const double atol = s.tolerance * norm / std::sqrt(nGlobal);
     HYPRE_Int iterations = 0;
     if (s.solver == "cg") {
-        HYPRE_ParCSRPCGCreate(MPI_COMM_WORLD, &krylov);
+        HYPRE_ParCSRPCGCreate(comm, &krylov);
         HYPRE_PCGSetMaxIter(krylov, s.maxIterations);
         HYPRE_PCGSetTol(krylov, s.relativeTolerance);
         HYPRE_PCGSetAbsoluteTol(krylov, atol);
@@ -146,7 +162,7 @@ SolverStats solveHypreAmg(const LduMatrix& A, std::vector<double>& x, const std:
         HYPRE_PCGGetNumIterations(krylov, &iterations);
         HYPRE_ParCSRPCGDestroy(krylov);
     } else if (s.solver == "bicgstab") {
-        HYPRE_ParCSRBiCGSTABCreate(MPI_COMM_WORLD, &krylov);
+        HYPRE_ParCSRBiCGSTABCreate(comm, &krylov);
         HYPRE_BiCGSTABSetMaxIter(krylov, s.maxIterations);
         HYPRE_BiCGSTABSetTol(krylov, s.relativeTolerance);
         HYPRE_BiCGSTABSetAbsoluteTol(krylov, atol);
@@ -165,18 +181,17 @@ SolverStats solveHypreAmg(const LduMatrix& A, std::vector<double>& x, const std:
     HYPRE_BoomerAMGDestroy(amg);
     HYPRE_ClearAllErrors(); // a non-converged Krylov solve is reported by our own residual
 
-    std::vector<HYPRE_BigInt> rows(n);
-    std::iota(rows.begin(), rows.end(), 0);
     std::vector<double> dx(n);
-    HYPRE_IJVectorGetValues(sys.x, static_cast<HYPRE_Int>(n), rows.data(), dx.data());
-    for (std::size_t c = 0; c < n; ++c) {
-        if (!std::isfinite(dx[c]))
-            throw SolverError("AMG solver produced a non-finite value", static_cast<Label>(c));
-        x[c] += dx[c];
-    }
+    HYPRE_IJVectorGetValues(sys.x, static_cast<HYPRE_Int>(n), rn.rows.data(), dx.data());
+    Label bad = -1;
+    for (std::size_t c = 0; c < n && bad < 0; ++c)
+        if (!std::isfinite(dx[c])) bad = static_cast<Label>(c);
+    raiseIfAny(m, bad, "AMG solver produced a non-finite value");
+    for (std::size_t c = 0; c < n; ++c) x[c] += dx[c];
+    m.halo.exchange(x);
     A.multiply(x, Ax);
     for (std::size_t c = 0; c < n; ++c) r[c] = b[c] - Ax[c];
-    st.finalResidual = sumMag(r) / norm;
+    st.finalResidual = sumMag(m, r) / norm;
     st.iterations = static_cast<int>(iterations);
     st.converged = st.finalResidual < s.tolerance ||
                    st.finalResidual <= s.relativeTolerance * st.initialResidual * 1.000001;

@@ -1,8 +1,8 @@
 #pragma once
 // Algebraic multigrid through hypre (Falgout & Yang 2002): BoomerAMG as the preconditioner
 // of CG (symmetric systems, the pressure equation) or BiCGStab, on a ParCSR copy of the
-// LDU matrix. One rank for now; the IJ interface takes global row numbers, so a
-// partitioned matrix (issue 3) only changes the row range and the halo columns.
+// LDU matrix on the mesh's communicator: each rank gives its owned rows with global column
+// numbers (ghost columns through the halo). MPI is started on first use (mesh::ensureMpi).
 
 #include "LinearSolver.hpp"
 
@@ -12,9 +12,5 @@ namespace freerun::core {
 /// for preconditioner "amg").
 SolverStats solveHypreAmg(const LduMatrix& A, std::vector<double>& x, const std::vector<double>& b,
                           const SolverSettings& s);
-
-/// MPI is started on first use when the caller has not (serial runs, tests) and finalised
-/// at exit.
-void ensureMpi();
 
 } // namespace freerun::core

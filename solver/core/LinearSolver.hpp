@@ -2,8 +2,15 @@
 // Linear solvers on the LDU matrix behind one interface: preconditioned CG (symmetric
 // systems such as pressure), preconditioned BiCGStab (momentum, transport) and symmetric
 // Gauss-Seidel. Preconditioners: DIC/DILU (incomplete Cholesky/LU with no fill on the LDU
-// pattern, Jacobs 1980 as used by OpenFOAM), Jacobi, none. AMG (hypre) comes later behind
-// the same interface.
+// pattern, Jacobs 1980 as used by OpenFOAM), Jacobi, none; BoomerAMG (hypre) as the
+// preconditioner "amg" of CG/BiCGStab.
+//
+// On several ranks the rows are the owned cells; x carries ghost entries, refreshed through
+// the halo before every matrix product and at the end of the solve. Dot products and
+// residual norms are global. The incomplete factorisations act within each rank (processor
+// faces are left out: block Jacobi across ranks, as OpenFOAM's), so iteration counts depend
+// on the partition but the converged solution does not. A failure on one rank (zero pivot,
+// non-finite value) is raised on every rank.
 
 #include "LduMatrix.hpp"
 
@@ -26,12 +33,17 @@ struct SolverStats {
     bool converged = false;
 };
 
-/// Solves A x = b with x as initial guess.
+/// Solves A x = b with x as initial guess (x holds owned and ghost cells, b owned ones).
 SolverStats solve(const LduMatrix& A, std::vector<double>& x, const std::vector<double>& b,
                   const SolverSettings& s);
 
-/// Sum of absolute values (the numerator of the normalised residual).
-double sumMag(const std::vector<double>& v);
+/// Sum of absolute values over the owned cells of all ranks (the numerator of the
+/// normalised residual).
+double sumMag(const Mesh& m, const std::vector<double>& v);
+
+/// Raises SolverError(what, row) on every rank if any rank has badRow >= 0 (the row is
+/// reported where it was found, -1 elsewhere). Collective.
+void raiseIfAny(const Mesh& m, Label badRow, const std::string& what);
 
 /// Normalisation factor of OpenFOAM's residual: sum(|Ax - A xbar| + |b - A xbar|).
 double residualNorm(const LduMatrix& A, const std::vector<double>& x, const std::vector<double>& b,

@@ -2,6 +2,8 @@
 
 #include <nanoflann.hpp>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace freerun::core {
@@ -43,10 +45,29 @@ PointLocator::PointLocator(const Mesh& m) : mesh_(&m), tree_(std::make_unique<Tr
 PointLocator::~PointLocator() = default;
 
 Label PointLocator::nearest(const Vec3& x) const {
-    std::size_t idx = 0;
-    double d2 = 0;
-    tree_->index->knnSearch(x.data(), 1, &idx, &d2);
-    return tree_->cloud.id[idx];
+    return find(x).id;
+}
+
+PointLocator::Hit PointLocator::find(const Vec3& x) const {
+    const auto& cloud = tree_->cloud;
+    constexpr std::size_t kMax = 8;
+    const std::size_t k = std::min(kMax, cloud.pts.size());
+    std::array<std::size_t, kMax> idx{};
+    std::array<double, kMax> d2{};
+    const std::size_t found = tree_->index->knnSearch(x.data(), k, idx.data(), d2.data());
+    const Mesh& m = *mesh_;
+    auto key = [&](Label id) {
+        return id >= 0 ? m.globalCell[id] : m.nGlobalCells + m.globalFace[-id - 1];
+    };
+    Hit best{-1, 0.0, 0};
+    const double near = d2[0] * (1 + 1e-10);
+    for (std::size_t i = 0; i < found; ++i) {
+        if (d2[i] > near) break; // sorted by distance
+        const Label id = cloud.id[idx[i]];
+        if (best.id == -1 && i == 0) best = {id, std::sqrt(d2[0]), key(id)};
+        if (key(id) < best.key) best = {id, std::sqrt(d2[0]), key(id)};
+    }
+    return best;
 }
 
 template <class T>

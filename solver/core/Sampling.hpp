@@ -19,8 +19,18 @@ public:
     ~PointLocator();
     PointLocator(const PointLocator&) = delete;
     PointLocator& operator=(const PointLocator&) = delete;
-    /// Nearest candidate: a cell id (>= 0) or a boundary face as -(face + 1).
+    /// Nearest candidate (find(x).id): a cell id (>= 0) or a boundary face as -(face + 1).
     Label nearest(const Vec3& x) const;
+    /// The nearest candidate with its distance and a partition-independent key (global
+    /// cell id, or nGlobalCells + global face id). Candidates equally near (to 1e-10
+    /// relative, e.g. a point on a face between two cells) go to the smallest key, so a
+    /// point samples the same cell on any number of ranks.
+    struct Hit {
+        Label id;
+        double distance;
+        std::int64_t key;
+    };
+    Hit find(const Vec3& x) const;
     const Mesh& mesh() const { return *mesh_; }
 
 private:

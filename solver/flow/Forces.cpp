@@ -35,6 +35,14 @@ ForceResult computeForces(const IncompressibleFlow& flow, const ForceGroup& g) {
             r.momentViscous += arm.cross(fv);
         }
     }
+    // the patch faces of all ranks (each boundary face lives on one rank)
+    double sums[12];
+    const Vec3* parts[4] = {&r.pressure, &r.viscous, &r.momentPressure, &r.momentViscous};
+    for (int k = 0; k < 4; ++k)
+        for (int i = 0; i < 3; ++i) sums[3 * k + i] = (*parts[k])[i];
+    m.comm.sum(sums, 12);
+    for (int k = 0; k < 4; ++k)
+        *const_cast<Vec3*>(parts[k]) = Vec3(sums[3 * k], sums[3 * k + 1], sums[3 * k + 2]);
     const double q = 0.5 * flow.settings().density * g.speed * g.speed;
     r.coefficient = r.force() / (q * g.area);
     r.momentCoefficient = r.moment() / (q * g.area * g.length);

@@ -45,6 +45,10 @@ IncompressibleFlow::IncompressibleFlow(const Mesh& mesh, FlowSettings settings)
         const Vec3 s = mesh.Cf[f] - (mesh.C[mesh.owner[f]] + (1 - mesh.weight[f]) * mesh.delta[f]);
         skewed_ = s.norm() > 1e-10 * mesh.delta[f].norm();
     }
+    skewed_ = mesh.comm.any(skewed_); // the same equations on every rank
+    // the pressure level of a closed domain is pinned at global cell 0, wherever it lives
+    for (Label c = 0; c < mesh.nCells && pinCell_ < 0; ++c)
+        if (mesh.globalCell[c] == 0) pinCell_ = c;
 }
 
 bool IncompressibleFlow::pressureFixed() const {
@@ -68,6 +72,9 @@ void IncompressibleFlow::updateBackflowValues() {
 }
 
 void IncompressibleFlow::initialise() {
+    U.updateGhosts();
+    p.updateGhosts();
+    if (pinCell_ >= 0) pRef_ = p.cells[pinCell_];
     updateBackflowValues();
     U.correctBoundary(&phi);
     correctPressureBoundary();
@@ -123,7 +130,7 @@ FlowState IncompressibleFlow::state() const {
 }
 
 void IncompressibleFlow::setState(const FlowState& st) {
-    const auto nc = static_cast<std::size_t>(mesh_.nCells);
+    const auto nc = static_cast<std::size_t>(mesh_.nCellsWithGhosts());
     const auto nf = static_cast<std::size_t>(mesh_.nFaces());
     const std::size_t nb = U.boundary.size();
     requireSize(st.U, nc, "U");
@@ -219,7 +226,8 @@ Residuals IncompressibleFlow::step() {
 Residuals IncompressibleFlow::outerIteration(bool transient, bool firstStep, double alphaU,
                                              double alphaP) {
     const Mesh& m = mesh_;
-    const Label nc = m.nCells, nf = m.nFaces(), ni = m.nInternalFaces();
+    // owned cells (rows, cell loops) and owned + ghost (cell arrays that faces read)
+    const Label nc = m.nCells, nt = m.nCellsWithGhosts(), nf = m.nFaces(), ni = m.nInternalFaces();
     Residuals res;
     const std::vector<Vec3> Uprev = U.cells;
     const std::vector<double> phiPrev = phi;
@@ -247,16 +255,16 @@ Residuals IncompressibleFlow::outerIteration(bool transient, bool firstStep, dou
         FvMatrix<Vec3> full = UEqn;
         for (Label c = 0; c < nc; ++c) full.source[c] -= m.V[c] * gradP[c];
         // solve each component; in 2D the empty direction is not solved
-        std::vector<double> x(static_cast<std::size_t>(nc)), b(static_cast<std::size_t>(nc));
+        std::vector<double> x(static_cast<std::size_t>(nt)), b(static_cast<std::size_t>(nc));
         double* resPtr[3] = {&res.Ux, &res.Uy, &res.Uz};
         for (int k = 0; k < 3; ++k) {
             if (emptyDir_[k] > 0.5) continue;
             LduMatrix A = full.A;
             for (Label c = 0; c < nc; ++c) {
                 A.diag[c] += full.bDiag[c][k];
-                x[c] = U.cells[c][k];
                 b[c] = full.source[c][k];
             }
+            for (Label c = 0; c < nt; ++c) x[c] = U.cells[c][k];
             SolverStats st;
             try {
                 st = solve(A, x, b, s_.linearU);
@@ -266,7 +274,7 @@ Residuals IncompressibleFlow::outerIteration(bool transient, bool firstStep, dou
             }
             *resPtr[k] = st.initialResidual;
             res.iterationsU = std::max(res.iterationsU, st.iterations);
-            for (Label c = 0; c < nc; ++c) U.cells[c][k] = x[c];
+            for (Label c = 0; c < nt; ++c) U.cells[c][k] = x[c]; // ghosts: from the solve
         }
         updateBackflowValues();
         U.correctBoundary(&phi);
@@ -278,8 +286,9 @@ Residuals IncompressibleFlow::outerIteration(bool transient, bool firstStep, dou
     const bool fixedLevel = pressureFixed();
     for (int corr = 0; corr < nCorr; ++corr) {
         const std::vector<double> A = UEqn.centralCoeffs();
-        std::vector<double> rAU(static_cast<std::size_t>(nc)), rAtU;
+        std::vector<double> rAU(static_cast<std::size_t>(nt)), rAtU;
         for (Label c = 0; c < nc; ++c) rAU[c] = m.V[c] / A[c];
+        m.halo.exchange(rAU);
         VectorField HbyA("HbyA", m);
         HbyA.patches = U.patches;
         for (auto& pf : HbyA.patches)
@@ -288,11 +297,13 @@ Residuals IncompressibleFlow::outerIteration(bool transient, bool firstStep, dou
         for (Label c = 0; c < nc; ++c) HbyA.cells[c] = H[c] / A[c];
         if (simplec) {
             const auto H1 = UEqn.A.sumOffDiag();
-            rAtU.resize(static_cast<std::size_t>(nc));
+            rAtU.resize(static_cast<std::size_t>(nt));
             for (Label c = 0; c < nc; ++c) rAtU[c] = m.V[c] / (A[c] + H1[c]);
+            m.halo.exchange(rAtU);
         }
         if (emptyDir_.squaredNorm() > 0)
             for (auto& h : HbyA.cells) h -= emptyDir_ * emptyDir_.dot(h);
+        HbyA.updateGhosts();
         HbyA.correctBoundary();
         const std::vector<double>& rA = simplec ? rAtU : rAU;
 
@@ -336,11 +347,11 @@ Residuals IncompressibleFlow::outerIteration(bool transient, bool firstStep, dou
             // exactly as in SIMPLE and the converged state does not depend on alpha_U. The
             // cell values take the same shift for the velocity correction.
             const std::vector<Vec3>& gpOld = (s_.nonOrthCorrectors > 0) ? gradP : noGrad;
-            std::vector<double> dA(static_cast<std::size_t>(nc));
-            for (Label c = 0; c < nc; ++c) dA[c] = rAtU[c] - rAU[c];
+            std::vector<double> dA(static_cast<std::size_t>(nt));
+            for (Label c = 0; c < nt; ++c) dA[c] = rAtU[c] - rAU[c];
             const auto shift = laplacianFlux(faceValues(dA), p, gpOld);
             for (Label f = 0; f < nf; ++f) phiHbyA[f] += shift[f];
-            for (Label c = 0; c < nc; ++c) HbyA.cells[c] += dA[c] * gradP[c];
+            for (Label c = 0; c < nt; ++c) HbyA.cells[c] += dA[c] * gradP[c];
         }
         const std::vector<double> divPhiHbyA = fvc::div(m, phiHbyA);
 
@@ -358,9 +369,13 @@ Residuals IncompressibleFlow::outerIteration(bool transient, bool firstStep, dou
             for (auto& v : Ap.upper) v = -v;
             for (auto& v : Ap.lower) v = -v;
             if (!fixedLevel) {
-                // pin the level at cell 0 to its current value (OpenFOAM's setReference)
-                b[0] += Ap.diag[0] * p.cells[0];
-                Ap.diag[0] += Ap.diag[0];
+                // pin the level at global cell 0 to its initial value (OpenFOAM's
+                // setReference with pRefValue): a fixed value, so the converged level does
+                // not depend on the solution path (partition, linear solvers, restarts)
+                if (pinCell_ >= 0) {
+                    b[pinCell_] += Ap.diag[pinCell_] * pRef_;
+                    Ap.diag[pinCell_] += Ap.diag[pinCell_];
+                }
             }
             SolverStats st;
             try {
@@ -382,17 +397,20 @@ Residuals IncompressibleFlow::outerIteration(bool transient, bool firstStep, dou
             const auto d = fvc::div(m, phi);
             double sumDiv = 0, sumPhi = 0;
             for (double v : d) sumDiv += std::abs(v);
-            for (double v : phi) sumPhi += std::abs(v);
+            for (Label f = 0; f < nf; ++f)
+                if (m.countsFace(f)) sumPhi += std::abs(phi[f]);
+            sumDiv = m.comm.sum(sumDiv);
+            sumPhi = m.comm.sum(sumPhi);
             res.continuity = sumPhi > 0 ? sumDiv / sumPhi : 0.0;
         }
         // explicit pressure relaxation (steady; the flux above used the unrelaxed p), then
         // the velocity correction
         if (alphaP < 1.0) {
-            for (Label c = 0; c < nc; ++c) p.cells[c] = pPrev[c] + alphaP * (p.cells[c] - pPrev[c]);
+            for (Label c = 0; c < nt; ++c) p.cells[c] = pPrev[c] + alphaP * (p.cells[c] - pPrev[c]);
             correctPressureBoundary();
         }
         gradP = pressureGradient();
-        for (Label c = 0; c < nc; ++c) U.cells[c] = HbyA.cells[c] - rA[c] * gradP[c];
+        for (Label c = 0; c < nt; ++c) U.cells[c] = HbyA.cells[c] - rA[c] * gradP[c];
         if (emptyDir_.squaredNorm() > 0)
             for (auto& u : U.cells) u -= emptyDir_ * emptyDir_.dot(u);
         updateBackflowValues();

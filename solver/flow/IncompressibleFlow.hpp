@@ -116,6 +116,8 @@ private:
     int steps_ = 0;
     Vec3 emptyDir_;
     bool skewed_ = false; ///< some face centre lies off its owner-neighbour line
+    Label pinCell_ = -1;  ///< local index of global cell 0 if this rank owns it
+    double pRef_ = 0;     ///< p_rgh held there in a closed domain: its initial value
 
     Residuals outerIteration(bool transient, bool firstStep, double alphaU, double alphaP);
     void updateBackflowValues();
