@@ -284,8 +284,9 @@ RunResult runCase(const io::Deck& deck, CaseSetup& c, int threads, std::ostream&
             line << "iteration " << it << "/" << c.maxIterations;
         }
         if (finished) eta = 0;
-        line << "  res U " << std::max({r.Ux, r.Uy, r.Uz}) << "  p " << r.p << "  ETA "
-             << formatDuration(eta);
+        // linear iterations of the last solves (U: most of the components; p: all correctors)
+        line << "  res U " << std::max({r.Ux, r.Uy, r.Uz}) << " (" << r.iterationsU << " its)  p "
+             << r.p << " (" << r.iterationsP << " its)  ETA " << formatDuration(eta);
         if (tty)
             out << "\r" << line.str() << "   " << std::flush;
         else

@@ -1,16 +1,44 @@
 #include "LinearSolver.hpp"
 
 #include "HypreAmg.hpp"
+#include "Threading.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 
 namespace freerun::core {
 
-double sumMag(const Mesh& m, const std::vector<double>& v) {
+namespace {
+// Sums over the owned cells in fixed blocks: each block is summed in order (threads share
+// the blocks), then the block sums in order, so the result is the same for any number of
+// threads (Threading.hpp) and only the final reduction crosses ranks.
+template <class Term> double blockedSum(Label n, Term&& term) {
+    constexpr Label block = 4096;
+    const Label nb = (n + block - 1) / block;
+    thread_local std::vector<double> buffer; // the calling thread's; workers write into it
+    std::vector<double>& part = buffer;
+    part.assign(static_cast<std::size_t>(nb), 0.0);
+#pragma omp parallel for schedule(static) if (n > minParallelLoop())
+    for (Label b = 0; b < nb; ++b) {
+        double s = 0;
+        const Label end = std::min(n, (b + 1) * block);
+        for (Label c = b * block; c < end; ++c) s += term(c);
+        part[b] = s;
+    }
     double s = 0;
-    for (Label c = 0; c < m.nCells; ++c) s += std::abs(v[c]);
-    return m.comm.sum(s);
+    for (double v : part) s += v;
+    return s;
+}
+
+template <class Fn> void forOwned(Label n, Fn&& fn) {
+#pragma omp parallel for schedule(static) if (n > minParallelLoop())
+    for (Label c = 0; c < n; ++c) fn(c);
+}
+} // namespace
+
+double sumMag(const Mesh& m, const std::vector<double>& v) {
+    return m.comm.sum(blockedSum(m.nCells, [&](Label c) { return std::abs(v[c]); }));
 }
 
 void raiseIfAny(const Mesh& m, Label badRow, const std::string& what) {
@@ -69,7 +97,7 @@ struct Distributed {
     const Mesh& m;
     Label n;
     double dot(const std::vector<double>& a, const std::vector<double>& b) const {
-        return m.comm.sum(std::inner_product(a.begin(), a.begin() + n, b.begin(), 0.0));
+        return m.comm.sum(blockedSum(n, [&](Label c) { return a[c] * b[c]; }));
     }
     void multiply(const LduMatrix& A, std::vector<double>& x, std::vector<double>& y) const {
         m.halo.exchange(x);
@@ -173,17 +201,17 @@ SolverStats solve(const LduMatrix& A, std::vector<double>& x, const std::vector<
             const double pq = D.dot(p, q);
             if (pq == 0) break;
             const double alpha = rz / pq;
-            for (Label c = 0; c < n; ++c) {
+            forOwned(n, [&](Label c) {
                 x[c] += alpha * p[c];
                 r[c] -= alpha * q[c];
-            }
+            });
             st.finalResidual = sumMag(m, r) / norm;
             if (done(st.finalResidual)) break;
             M.apply(r, z);
             const double rzNew = D.dot(r, z);
             const double beta = rzNew / rz;
             rz = rzNew;
-            for (Label c = 0; c < n; ++c) p[c] = z[c] + beta * p[c];
+            forOwned(n, [&](Label c) { p[c] = z[c] + beta * p[c]; });
         }
     } else if (s.solver == "bicgstab") {
         // van der Vorst (1992), right-preconditioned
@@ -198,13 +226,13 @@ SolverStats solve(const LduMatrix& A, std::vector<double>& x, const std::vector<
             if (rhoNew == 0) break;
             const double beta = (rhoNew / rho) * (alpha / omega);
             rho = rhoNew;
-            for (Label c = 0; c < n; ++c) p[c] = r[c] + beta * (p[c] - omega * v[c]);
+            forOwned(n, [&](Label c) { p[c] = r[c] + beta * (p[c] - omega * v[c]); });
             M.apply(p, y);
             D.multiply(A, y, v);
             const double r0v = D.dot(r0, v);
             if (r0v == 0) break;
             alpha = rho / r0v;
-            for (Label c = 0; c < n; ++c) sv[c] = r[c] - alpha * v[c];
+            forOwned(n, [&](Label c) { sv[c] = r[c] - alpha * v[c]; });
             if (sumMag(m, sv) / norm < s.tolerance) {
                 for (Label c = 0; c < n; ++c) x[c] += alpha * y[c];
                 r = sv;
@@ -215,10 +243,10 @@ SolverStats solve(const LduMatrix& A, std::vector<double>& x, const std::vector<
             D.multiply(A, zv, t);
             const double tt = D.dot(t, t);
             omega = tt > 0 ? D.dot(t, sv) / tt : 0.0;
-            for (Label c = 0; c < n; ++c) {
+            forOwned(n, [&](Label c) {
                 x[c] += alpha * y[c] + omega * zv[c];
                 r[c] = sv[c] - omega * t[c];
-            }
+            });
             st.finalResidual = sumMag(m, r) / norm;
             if (done(st.finalResidual) || omega == 0) break;
         }
