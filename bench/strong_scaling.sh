@@ -1,0 +1,136 @@
+#!/usr/bin/env bash
+# Benchmark: strong scaling on this machine, threads and MPI ranks side by side. A 60^3
+# lid-driven cavity box (216000 cells, steady SIMPLEC, linear-upwind) is run for a fixed
+# number of iterations as 1 rank x 1 thread, 1 rank x 2 threads (OpenMP) and 2 ranks x 1
+# thread (MPI, `--np 2`) in this one script run. Setup and output are taken out by also
+# running 2 iterations: time per iteration = (t(2 + N) - t(2)) / N. The serial run is
+# sampled by `perf record` to split the time between the linear solvers and the rest
+# (assembly, gradients, fluxes). The table replaces the "bench:scaling" section of
+# docs/performance.md.
+#   usage: bash bench/strong_scaling.sh [build-dir] [iterations]
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+root="$(dirname "$here")"
+build="${1:-$root/build}"
+iters="${2:-30}"
+n=60
+work="$(mktemp -d /tmp/freerun-bench-scaling.XXXX)"
+exe="$build/freerun"
+[ -x "$exe" ] || { echo "bench: $exe missing (build first)"; exit 2; }
+
+cat > "$work/case.yaml" <<YAML
+# 3D lid-driven cavity, Re = 100, ${n}^3 cells (written by bench/strong_scaling.sh)
+case: cavity3d-${n}
+mesh:
+  type: box
+  min: [0, 0, 0]
+  max: [1, 1, 1]
+  cells: [${n}, ${n}, ${n}]
+  patches:
+    xmin: {name: walls, type: wall}
+    xmax: {name: walls, type: wall}
+    ymin: {name: walls, type: wall}
+    ymax: {name: lid, type: wall}
+    zmin: {name: walls, type: wall}
+    zmax: {name: walls, type: wall}
+fluid:
+  density: 1
+  kinematic_viscosity: 0.01
+  gravity: [0, 0, 0]
+solver:
+  algorithm: simplec
+  max_iterations: 2
+  tolerance: 1e-14
+  relaxation: {U: 0.9, p: 1}
+  non_orthogonal_correctors: 0
+schemes:
+  convection: linear_upwind
+  gradient: least_squares
+boundary:
+  lid: {type: wall, velocity: [1, 0, 0]}
+  walls: {type: wall}
+YAML
+
+# run RANKS THREADS ITERATIONS [perf] -> prints wall seconds, iterations and cells from
+# summary.json
+run() {
+  local r=$1 t=$2 it=$3 out="$work/r$1-t$2-i$3"
+  local cmd=("$exe" run "$work/case.yaml" --np "$r" --threads "$t"
+             --set solver.max_iterations="$it" --set output.directory="$out")
+  if [ "${4:-}" = perf ]; then
+    perf record -q -F 250 -o "$work/perf.data" -- "${cmd[@]}" > "$out.log" 2>&1
+  else
+    "${cmd[@]}" > "$out.log" 2>&1
+  fi
+  /usr/bin/python3 -c "import json;d=json.load(open('$out/summary.json'));print(d['wall_time_s'], d['iterations'], d['cells'])"
+}
+
+read -r t1a _ cells < <(run 1 1 2)
+read -r t1b it1 _ < <(run 1 1 $((iters + 2)) perf)
+read -r t2a _ _ < <(run 1 2 2)
+read -r t2b it2 _ < <(run 1 2 $((iters + 2)))
+read -r t3a _ _ < <(run 2 1 2)
+read -r t3b it3 _ < <(run 2 1 $((iters + 2)))
+
+# share of the samples in the linear solvers (solve, its DIC/DILU sweeps, dot products,
+# residual norms) and in the LDU matrix-vector product (threaded, called by the solvers)
+split=$(perf report -q -i "$work/perf.data" --no-children --sort symbol --stdio 2>/dev/null |
+  /usr/bin/python3 -c '
+import sys, re
+lin = mul = amg = tot = 0.0
+for line in sys.stdin:
+    m = re.match(r"\s*([0-9.]+)%\s+\[\.\]\s+(.*)", line)
+    if not m: continue
+    p, sym = float(m.group(1)), m.group(2)
+    tot += p
+    if "LduMatrix::multiply" in sym: mul += p
+    elif sym.startswith("hypre_") or sym.startswith("HYPRE_"): amg += p
+    elif re.search(r"core::solve|Preconditioner|residualNorm|core::\(anonymous namespace\)::(dot|sumMag|blockedSum|Distributed)|core::sumMag|inner_product", sym): lin += p
+print(f"{lin:.0f} {mul:.0f} {amg:.0f}")')
+read -r lin mul amg <<< "$split"
+
+table=$(/usr/bin/python3 - "$iters" "$cells" "$t1a" "$t1b" "$t2a" "$t2b" "$t3a" "$t3b" "$lin" "$mul" "$amg" "$it1" "$it2" "$it3" <<'PY'
+import sys
+iters, cells = int(sys.argv[1]), int(sys.argv[2])
+t1a, t1b, t2a, t2b, t3a, t3b, lin, mul, amg = map(float, sys.argv[3:12])
+it1, it2, it3 = map(int, sys.argv[12:15])
+p1 = (t1b - t1a) / (it1 - 2)
+p2 = (t2b - t2a) / (it2 - 2)
+p3 = (t3b - t3a) / (it3 - 2)
+print("| | 1 rank, 1 thread | 1 rank, 2 threads | 2 ranks, 1 thread |")
+print("|---|---|---|---|")
+print(f"| time per SIMPLEC iteration (s) | {p1:.3f} | {p2:.3f} | {p3:.3f} |")
+print(f"| speed-up | 1 | {p1/p2:.2f} | {p1/p3:.2f} |")
+print(f"| setup + 2 iterations + output (s) | {t1a:.2f} | {t2a:.2f} | {t3a:.2f} |")
+print()
+print(f"{cells} cells, {iters} timed iterations. perf of the serial run: {amg:.0f}% in hypre "
+      f"(BoomerAMG setup and cycles of the pressure solve), {lin:.0f}% in freerun's own Krylov "
+      f"code (the momentum solves: DILU sweeps, which stay serial within a rank, vector "
+      f"updates and dot products, threaded) and {mul:.0f}% in the LDU matrix-vector product "
+      f"(threaded); the rest is assembly, gradients and fluxes (threaded). With 2 ranks every "
+      f"part is divided, hypre's setup and the DILU sweeps included.")
+PY
+)
+echo "$table"
+doc="$root/docs/performance.md"
+/usr/bin/python3 - "$doc" "$table" "$(date -u +%Y-%m-%d)" "$(nproc)" "$n" <<'PY'
+import sys, re
+doc, table, day, cores, n = sys.argv[1:]
+text = open(doc).read()
+load = open("/proc/loadavg").read().split()[0]
+section = (f"<!-- bench:scaling begin -->\n"
+           f"Measured {day} by `bench/strong_scaling.sh` on this {cores}-core machine (load average "
+           f"{load} when it finished): a {n}^3 lid-driven cavity box, Re = 100, "
+           f"steady SIMPLEC with linear-upwind convection, hypre BoomerAMG-PCG for p and DILU-BiCGStab for U; "
+           f"`freerun run --threads 1`, `--threads 2` and `--np 2 --threads 1`. Time per iteration is "
+           f"(t(N + 2) - t(2)) / N from the runs' wall times, so setup and output cancel. The "
+           f"split comes from `perf record` of the serial run.\n\n"
+           f"{table}\n<!-- bench:scaling end -->")
+pat = re.compile(r"<!-- bench:(openmp|scaling) begin -->.*?<!-- bench:(openmp|scaling) end -->", re.S)
+if pat.search(text):
+    text = pat.sub(lambda _: section, text)
+else:
+    text = text.rstrip() + "\n\n## Strong scaling (threads and ranks)\n\n" + section + "\n"
+open(doc, "w").write(text)
+PY
+echo "bench: wrote $doc (work files in $work)"
