@@ -12,6 +12,7 @@
 #include <vtkHexahedron.h>
 #include <vtkIdTypeArray.h>
 #include <vtkIntArray.h>
+#include <vtkPointSet.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPyramid.h>
@@ -29,9 +30,12 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <charconv>
 #include <cstring>
 #include <fstream>
+#include <functional>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -197,9 +201,13 @@ Ptr<vtkDoubleArray> viewArray(const char* name, const double* data, std::size_t 
     return a;
 }
 
-void addFields(vtkFieldData* target, const std::vector<FieldView>& fields, std::size_t n,
-               const char* what) {
+/// Checks names, sizes and kinds of `fields` for `n` values each (or `nWithGhosts`, of which
+/// the first n are written); returns each field's number of components, 0 where a field
+/// has no values at all (n == 0: scalar or vector cannot be told).
+std::vector<int> checkFields(const std::vector<FieldView>& fields, std::size_t n,
+                             std::size_t nWithGhosts, const char* what) {
     std::set<std::string> names;
+    std::vector<int> components;
     for (const auto& f : fields) {
         if (f.name.empty())
             throw std::runtime_error(std::string("VTK output: a ") + what + " field has no name");
@@ -211,12 +219,23 @@ void addFields(vtkFieldData* target, const std::vector<FieldView>& fields, std::
             throw std::runtime_error("VTK output: field '" + f.name +
                                      "' has both scalar and vector data");
         const std::size_t got = s ? f.scalar.size() : f.vector.size();
-        if ((s || v) ? got != n : n != 0)
+        if ((s || v) ? got != n && got != nWithGhosts : n != 0)
             throw std::runtime_error("VTK output: field '" + f.name + "' has " +
                                      std::to_string(got) + " values for " + std::to_string(n) +
                                      " " + what + "s");
-        if (v)
-            target->AddArray(viewArray(f.name.c_str(), f.vector.data()->data(), n, 3));
+        components.push_back(v ? 3 : s ? 1 : 0);
+    }
+    return components;
+}
+
+/// Adds the first `n` values of each field, with `components[k]` components (0: a scalar).
+void addFields(vtkFieldData* target, const std::vector<FieldView>& fields, std::size_t n,
+               const std::vector<int>& components) {
+    for (std::size_t k = 0; k < fields.size(); ++k) {
+        const auto& f = fields[k];
+        if (components[k] == 3)
+            target->AddArray(viewArray(f.name.c_str(),
+                                       f.vector.empty() ? nullptr : f.vector.data()->data(), n, 3));
         else
             target->AddArray(viewArray(f.name.c_str(), f.scalar.data(), n, 1));
     }
@@ -316,8 +335,8 @@ std::string roundTrip(double x) {
 
 // ---------------------------------------------------------------- cell topology
 
-/// VTK cell types, connectivity and polyhedron face streams of a mesh; built once per
-/// topology and shared by every later write.
+/// VTK cell types, connectivity and polyhedron face streams of a mesh's owned cells; built
+/// once per topology and shared by every later write.
 struct CellTopology {
     const Mesh* mesh = nullptr;
     Label nCells = -1, nFaces = -1;
@@ -325,10 +344,16 @@ struct CellTopology {
     Ptr<vtkUnsignedCharArray> types;
     Ptr<vtkCellArray> cells;
     Ptr<vtkIdTypeArray> faceLocations, faces; ///< null when there is no polyhedron
+    /// Mesh point of each written point; empty: all mesh points, in order (a serial mesh).
+    /// A rank's part also holds points only its ghosts use (the far copy of a periodic
+    /// processor face), which its piece leaves out.
+    std::vector<Label> pointIds;
+    bool compactPoints = false;
 
     bool matches(const Mesh& m) const {
         return mesh == &m && nCells == m.nCells && nFaces == m.nFaces() &&
-               nFacePoints == m.facePoints.size() && nPoints == m.points.size();
+               nFacePoints == m.facePoints.size() && nPoints == m.points.size() &&
+               compactPoints == m.comm.parallel();
     }
     void build(const Mesh& m, bool nativeTypes);
 };
@@ -339,16 +364,24 @@ void CellTopology::build(const Mesh& m, bool nativeTypes) {
         static_cast<Label>(m.neighbour.size()) != ni)
         throw std::runtime_error("VTK output: mesh face arrays are inconsistent");
 
-    // cell -> faces; a face seen from its neighbour is stored as ~f
+    // cell -> faces; a face seen from its neighbour is stored as ~f. The owner of every face
+    // is an owned cell; a processor face's neighbour is a ghost (>= nc), which is not
+    // written, so the face belongs to its owner only.
+    for (Label f = 0; f < nf; ++f)
+        if (m.owner[f] < 0 || m.owner[f] >= nc)
+            throw std::runtime_error("VTK output: face " + std::to_string(f) +
+                                     " is not owned by a local cell");
     std::vector<Label> start(static_cast<std::size_t>(nc) + 1, 0);
     for (Label f = 0; f < nf; ++f) ++start[static_cast<std::size_t>(m.owner[f]) + 1];
-    for (Label f = 0; f < ni; ++f) ++start[static_cast<std::size_t>(m.neighbour[f]) + 1];
+    for (Label f = 0; f < ni; ++f)
+        if (m.neighbour[f] < nc) ++start[static_cast<std::size_t>(m.neighbour[f]) + 1];
     for (Label c = 0; c < nc; ++c) start[c + 1] += start[c];
     std::vector<Label> list(static_cast<std::size_t>(start[nc]));
     {
         std::vector<Label> fill(start.begin(), start.end() - 1);
         for (Label f = 0; f < nf; ++f) list[fill[m.owner[f]]++] = f;
-        for (Label f = 0; f < ni; ++f) list[fill[m.neighbour[f]]++] = ~f;
+        for (Label f = 0; f < ni; ++f)
+            if (m.neighbour[f] < nc) list[fill[m.neighbour[f]]++] = ~f;
     }
     // periodic faces: the neighbour's own copy of the face
     std::vector<std::int32_t> cycPair, cycSlot;
@@ -414,6 +447,29 @@ void CellTopology::build(const Mesh& m, bool nativeTypes) {
         offsets.push_back(static_cast<vtkIdType>(conn.size()));
     }
 
+    // a rank's piece: only the points its cells use, in mesh order
+    const bool compact = m.comm.parallel();
+    std::vector<Label> ids;
+    if (compact) {
+        std::vector<vtkIdType> local(m.points.size(), -1);
+        for (vtkIdType p : conn) local[static_cast<std::size_t>(p)] = 0;
+        for (std::size_t p = 0; p < local.size(); ++p)
+            if (local[p] == 0) {
+                local[p] = static_cast<vtkIdType>(ids.size());
+                ids.push_back(static_cast<Label>(p));
+            }
+        for (vtkIdType& p : conn) p = local[static_cast<std::size_t>(p)];
+        // face stream: per polyhedron its face count, then per face its size and points
+        for (std::size_t k = 0; k < faceStream.size();) {
+            const vtkIdType nFacesOfCell = faceStream[k++];
+            for (vtkIdType f = 0; f < nFacesOfCell; ++f) {
+                const vtkIdType n = faceStream[k++];
+                for (vtkIdType j = 0; j < n; ++j, ++k)
+                    faceStream[k] = local[static_cast<std::size_t>(faceStream[k])];
+            }
+        }
+    }
+
     types = Ptr<vtkUnsignedCharArray>::New();
     types->SetNumberOfValues(nc);
     if (nc > 0) std::memcpy(types->GetPointer(0), typeOf.data(), typeOf.size());
@@ -426,72 +482,38 @@ void CellTopology::build(const Mesh& m, bool nativeTypes) {
     nFaces = nf;
     nFacePoints = m.facePoints.size();
     nPoints = m.points.size();
+    pointIds = std::move(ids);
+    compactPoints = compact;
 }
 
 Ptr<vtkUnstructuredGrid> makeGrid(const Mesh& m, const CellTopology& t,
-                                  const std::vector<FieldView>& fields) {
+                                  const std::vector<FieldView>& fields,
+                                  const std::vector<int>& components) {
     auto grid = Ptr<vtkUnstructuredGrid>::New();
     auto pts = Ptr<vtkPoints>::New();
-    pts->SetData(viewArray("Points", m.points.data()->data(), m.points.size(), 3));
+    if (!t.compactPoints) {
+        pts->SetData(viewArray("Points", m.points.data()->data(), m.points.size(), 3));
+    } else {
+        auto xyz = Ptr<vtkDoubleArray>::New();
+        xyz->SetName("Points");
+        xyz->SetNumberOfComponents(3);
+        xyz->SetNumberOfTuples(static_cast<vtkIdType>(t.pointIds.size()));
+        for (std::size_t k = 0; k < t.pointIds.size(); ++k)
+            xyz->SetTypedTuple(static_cast<vtkIdType>(k), m.points[t.pointIds[k]].data());
+        pts->SetData(xyz);
+    }
     grid->SetPoints(pts);
     if (t.faces)
         grid->SetCells(t.types, t.cells, t.faceLocations, t.faces);
     else
         grid->SetCells(t.types, t.cells);
-    addFields(grid->GetCellData(), fields, static_cast<std::size_t>(m.nCells), "cell");
+    addFields(grid->GetCellData(), fields, static_cast<std::size_t>(m.nCells), components);
     return grid;
 }
 
-} // namespace
-
-struct VtkSeries::Topology : CellTopology {};
-
-// ---------------------------------------------------------------- series
-
-VtkSeries::VtkSeries(std::filesystem::path directory, std::string basename, VtkOptions options)
-    : dir_(std::move(directory)), basename_(std::move(basename)), options_(options) {
-    if (basename_.empty() || basename_.find('/') != std::string::npos)
-        throw std::runtime_error("VTK output: invalid series name '" + basename_ + "'");
-    std::error_code ec;
-    std::filesystem::create_directories(dir_, ec);
-    if (ec)
-        throw std::runtime_error("VTK output: cannot create directory " + dir_.string() + ": " +
-                                 ec.message());
-}
-
-VtkSeries::~VtkSeries() = default;
-VtkSeries::VtkSeries(VtkSeries&&) noexcept = default;
-VtkSeries& VtkSeries::operator=(VtkSeries&&) noexcept = default;
-
-void VtkSeries::invalidateTopology() {
-    topo_.reset();
-}
-
-void VtkSeries::writeCells(const Mesh& m, double time, int index,
-                           const std::vector<FieldView>& cellFields) {
-    if (kind_ == Kind::surfaces)
-        throw std::runtime_error("VTK output: series '" + basename_ + "' holds surfaces");
-    if (!topo_ || !topo_->matches(m)) {
-        auto t = std::make_unique<Topology>();
-        t->build(m, options_.nativeCellTypes);
-        topo_ = std::move(t);
-    }
-    auto grid = makeGrid(m, *topo_, cellFields);
-    addTimeValue(grid, time);
-    const std::string file = basename_ + "_" + std::to_string(index) + ".vtu";
-    auto w = Ptr<vtkXMLUnstructuredGridWriter>::New();
-    w->SetInputData(grid);
-    runWriter(w, dir_ / file, options_);
-    kind_ = Kind::cells;
-    addStep(index, time, file);
-    writeCollection();
-}
-
-void VtkSeries::writeSurfaces(const Mesh& m, double time, int index,
-                              const std::vector<int>& patchIds,
-                              const std::vector<FieldView>& faceFields) {
-    if (kind_ == Kind::cells)
-        throw std::runtime_error("VTK output: series '" + basename_ + "' holds cells");
+/// The patch range check of writeSurfaces; returns the number of faces and face points.
+std::pair<std::size_t, std::size_t> countPatchFaces(const Mesh& m,
+                                                    const std::vector<int>& patchIds) {
     std::size_t nPoly = 0, nConn = 0;
     for (int p : patchIds) {
         if (p < 0 || p >= static_cast<int>(m.patches.size()))
@@ -503,6 +525,14 @@ void VtkSeries::writeSurfaces(const Mesh& m, double time, int index,
         nConn +=
             static_cast<std::size_t>(m.faceOffsets[pa.start + pa.size] - m.faceOffsets[pa.start]);
     }
+    return {nPoly, nConn};
+}
+
+/// One polygon per face of the patches `patchIds` (checked by countPatchFaces).
+Ptr<vtkPolyData> makeSurface(const Mesh& m, double time, const std::vector<int>& patchIds,
+                             const std::vector<FieldView>& faceFields,
+                             const std::vector<int>& components) {
+    const auto [nPoly, nConn] = countPatchFaces(m, patchIds);
     // compact point numbering: only the points of the written faces
     std::vector<Label> local(m.points.size(), -1);
     std::vector<vtkIdType> offsets, conn;
@@ -537,20 +567,302 @@ void VtkSeries::writeSurfaces(const Mesh& m, double time, int index,
     polys->SetData(idArray(offsets), idArray(conn));
     pd->SetPolys(polys);
     pd->GetCellData()->AddArray(patch);
-    addFields(pd->GetCellData(), faceFields, nPoly, "face");
+    addFields(pd->GetCellData(), faceFields, nPoly, components);
     auto names = Ptr<vtkStringArray>::New();
     names->SetName("patchNames"); // indexed by the values of "patch"
     for (const auto& pa : m.patches) names->InsertNextValue(pa.name);
     pd->GetFieldData()->AddArray(names);
     addTimeValue(pd, time);
+    return pd;
+}
 
-    const std::string file = basename_ + "_" + std::to_string(index) + ".vtp";
+// ---------------------------------------------------------------- distributed output
+//
+// Each rank writes its piece with the serial writer, and rank 0 writes the summary
+// (.pvtu/.pvtp) itself. VTK's parallel writers (vtkXMLPUnstructuredGridWriter, ...) learn
+// which pieces the other ranks wrote only through a vtkMultiProcessController (VTK::ParallelMPI,
+// not a dependency); without one, rank 0's summary lists only its own pieces. They also
+// derive the pieces' names from the summary's file name, which would put the temporary name
+// of an atomic write into every <Piece Source=...>. The summary holds no bulk data: the
+// PDataArray declarations (copied from rank 0's piece, so they match what the pieces hold),
+// the time as field data and the piece names.
+//
+// Every step that can fail on one rank is followed by an agreement, so all ranks either
+// return or throw the same error together, and rank 0 never names a piece that was not
+// written.
+
+/// Runs `f`; returns the message of the exception it threw, empty if none.
+template <class F> std::string attempt(F&& f) {
+    try {
+        f();
+        return {};
+    } catch (const std::exception& e) {
+        const std::string what = e.what();
+        return what.empty() ? std::string("VTK output: unknown error") : what;
+    }
+}
+
+/// Collective: each rank brings its own error (empty: none). If any rank failed, every rank
+/// throws the message of the lowest failing one.
+void throwIfAnyFailed(const mesh::Communicator& comm, const std::string& error) {
+    if (!comm.parallel()) {
+        if (!error.empty()) throw std::runtime_error(error);
+        return;
+    }
+    int mine = error.empty() ? comm.size() : comm.rank(), first = comm.size();
+    MPI_Allreduce(&mine, &first, 1, MPI_INT, MPI_MIN, comm.comm());
+    if (first == comm.size()) return;
+    std::string message = error;
+    int length = static_cast<int>(message.size());
+    MPI_Bcast(&length, 1, MPI_INT, first, comm.comm());
+    message.resize(static_cast<std::size_t>(length));
+    MPI_Bcast(message.data(), length, MPI_CHAR, first, comm.comm());
+    throw std::runtime_error(message + " (rank " + std::to_string(first) + " of " +
+                             std::to_string(comm.size()) + ")");
+}
+
+/// Collective: the number of components of each field, agreed over the ranks (a rank with no
+/// values of a field, e.g. no face on the written patches, cannot tell a scalar from a
+/// vector, yet its piece must declare the same arrays). Throws on every rank if the ranks
+/// pass different numbers of fields, or a field is a scalar on one rank and a vector on another.
+std::vector<int> agreeComponents(const mesh::Communicator& comm, const std::vector<int>& mine) {
+    const int n = static_cast<int>(mine.size());
+    int count[2] = {n, -n}, countAll[2] = {0, 0};
+    MPI_Allreduce(count, countAll, 2, MPI_INT, MPI_MAX, comm.comm());
+    if (countAll[0] != -countAll[1])
+        throw std::runtime_error("VTK output: the ranks pass between " +
+                                 std::to_string(-countAll[1]) + " and " +
+                                 std::to_string(countAll[0]) + " fields");
+    // per field: the largest count, and minus the smallest non-zero one
+    constexpr int none = 1000;
+    std::vector<int> bounds(2 * mine.size()), all(bounds.size());
+    for (std::size_t k = 0; k < mine.size(); ++k) {
+        bounds[2 * k] = mine[k];
+        bounds[2 * k + 1] = -(mine[k] == 0 ? none : mine[k]);
+    }
+    MPI_Allreduce(bounds.data(), all.data(), 2 * n, MPI_INT, MPI_MAX, comm.comm());
+    std::vector<int> agreed(mine.size());
+    for (std::size_t k = 0; k < mine.size(); ++k) {
+        const int largest = all[2 * k], smallest = -all[2 * k + 1];
+        if (smallest != none && smallest != largest)
+            throw std::runtime_error("VTK output: field " + std::to_string(k) + " has " +
+                                     std::to_string(smallest) + " components on some ranks and " +
+                                     std::to_string(largest) + " on others");
+        agreed[k] = largest;
+    }
+    return agreed;
+}
+
+const char* xmlTypeName(int vtkType) {
+    switch (vtkType) {
+    case VTK_DOUBLE:
+        return "Float64";
+    case VTK_FLOAT:
+        return "Float32";
+    case VTK_INT:
+        return "Int32";
+    case VTK_ID_TYPE:
+        return sizeof(vtkIdType) == 8 ? "Int64" : "Int32";
+    default:
+        throw std::runtime_error("VTK output: no XML type for VTK data type " +
+                                 std::to_string(vtkType));
+    }
+}
+
+std::string pieceName(const std::string& stem, int rank, const char* ext) {
+    return stem + "/" + stem + "_" + std::to_string(rank) + ext;
+}
+
+/// The summary file `file` naming the pieces of ranks 0..nPieces-1 and declaring the cell
+/// arrays and points of `piece` (rank 0's).
+void writeSummary(const std::filesystem::path& file, vtkPointSet* piece, bool cells,
+                  const std::string& stem, int nPieces, std::optional<double> time) {
+    const std::string type = cells ? "PUnstructuredGrid" : "PPolyData";
+    const char* ext = cells ? ".vtu" : ".vtp";
+    std::string t = "<?xml version=\"1.0\"?>\n<VTKFile type=\"" + type +
+                    "\" version=\"1.0\" byte_order=\"" +
+                    (std::endian::native == std::endian::little ? "LittleEndian" : "BigEndian") +
+                    "\">\n  <" + type + " GhostLevel=\"0\">\n";
+    if (time)
+        t += "    <FieldData>\n      <DataArray type=\"Float64\" Name=\"TimeValue\" "
+             "NumberOfTuples=\"1\" format=\"ascii\">" +
+             roundTrip(*time) + "</DataArray>\n    </FieldData>\n";
+    auto declare = [&](vtkDataArray* a, const char* fallbackName) {
+        const char* name = a->GetName() ? a->GetName() : fallbackName;
+        t += std::string("      <PDataArray type=\"") + xmlTypeName(a->GetDataType()) +
+             "\" Name=\"" + xmlEscape(name) + "\"";
+        if (a->GetNumberOfComponents() != 1)
+            t += " NumberOfComponents=\"" + std::to_string(a->GetNumberOfComponents()) + "\"";
+        t += "/>\n";
+    };
+    t += "    <PCellData>\n";
+    vtkCellData* cd = piece->GetCellData();
+    for (int k = 0; k < cd->GetNumberOfArrays(); ++k) declare(cd->GetArray(k), "");
+    t += "    </PCellData>\n    <PPoints>\n";
+    declare(piece->GetPoints()->GetData(), "Points");
+    t += "    </PPoints>\n";
+    for (int r = 0; r < nPieces; ++r)
+        t += "    <Piece Source=\"" + xmlEscape(pieceName(stem, r, ext)) + "\"/>\n";
+    t += "  </" + type + ">\n</VTKFile>\n";
+    writeTextAtomically(file, [&](std::ostream& out) { out << t; });
+}
+
+/// Collective over `comm`: writes this rank's piece `<dir>/<stem>/<stem>_<rank>.vtu` (.vtp
+/// unless `cells`) from `make`, then rank 0 writes `<dir>/<stem>.pvtu` (.pvtp) naming all
+/// pieces. Throws on every rank if any rank failed.
+void writePieces(const mesh::Communicator& comm, const std::filesystem::path& dir,
+                 const std::string& stem, bool cells, const std::function<Ptr<vtkPointSet>()>& make,
+                 const VtkOptions& o, std::optional<double> time) {
+    Ptr<vtkPointSet> data;
+    std::string error = attempt([&] {
+        std::error_code ec;
+        if (!std::filesystem::is_directory(dir, ec))
+            throw std::runtime_error("VTK output: cannot write into " + dir.string() +
+                                     ": the directory does not exist");
+        const auto pieces = dir / stem;
+        std::filesystem::create_directory(pieces, ec); // every rank: whoever comes first
+        if (!std::filesystem::is_directory(pieces, ec))
+            throw std::runtime_error("VTK output: cannot create directory " + pieces.string());
+        data = make();
+        Ptr<vtkXMLWriter> w;
+        if (cells)
+            w = Ptr<vtkXMLUnstructuredGridWriter>::New();
+        else
+            w = Ptr<vtkXMLPolyDataWriter>::New();
+        w->SetInputDataObject(0, data);
+        runWriter(w, dir / pieceName(stem, comm.rank(), cells ? ".vtu" : ".vtp"), o);
+    });
+    throwIfAnyFailed(comm, error);
+    if (comm.master())
+        error = attempt([&] {
+            writeSummary(dir / (stem + (cells ? ".pvtu" : ".pvtp")), data, cells, stem, comm.size(),
+                         time);
+        });
+    throwIfAnyFailed(comm, error);
+}
+
+/// Collective over m.comm: the cell pieces and summary `<dir>/<stem>.pvtu`.
+void writeCellPieces(const Mesh& m, const std::function<const CellTopology&()>& topology,
+                     const std::filesystem::path& dir, const std::string& stem,
+                     const std::vector<FieldView>& fields, std::optional<double> time,
+                     const VtkOptions& o) {
+    std::vector<int> components;
+    const std::string error = attempt([&] {
+        components = checkFields(fields, static_cast<std::size_t>(m.nCells),
+                                 static_cast<std::size_t>(m.nCellsWithGhosts()), "cell");
+    });
+    throwIfAnyFailed(m.comm, error);
+    components = agreeComponents(m.comm, components);
+    writePieces(
+        m.comm, dir, stem, true,
+        [&]() -> Ptr<vtkPointSet> {
+            auto grid = makeGrid(m, topology(), fields, components);
+            if (time) addTimeValue(grid, *time);
+            return grid;
+        },
+        o, time);
+}
+
+} // namespace
+
+struct VtkSeries::Topology : CellTopology {};
+
+// ---------------------------------------------------------------- series
+
+VtkSeries::VtkSeries(std::filesystem::path directory, std::string basename, VtkOptions options)
+    : dir_(std::move(directory)), basename_(std::move(basename)), options_(options) {
+    if (basename_.empty() || basename_.find('/') != std::string::npos)
+        throw std::runtime_error("VTK output: invalid series name '" + basename_ + "'");
+    std::error_code ec;
+    std::filesystem::create_directories(dir_, ec);
+    if (ec)
+        throw std::runtime_error("VTK output: cannot create directory " + dir_.string() + ": " +
+                                 ec.message());
+}
+
+VtkSeries::~VtkSeries() = default;
+VtkSeries::VtkSeries(VtkSeries&&) noexcept = default;
+VtkSeries& VtkSeries::operator=(VtkSeries&&) noexcept = default;
+
+void VtkSeries::invalidateTopology() {
+    topo_.reset();
+}
+
+const VtkSeries::Topology& VtkSeries::topology(const Mesh& m) {
+    if (!topo_ || !topo_->matches(m)) {
+        auto t = std::make_unique<Topology>();
+        t->build(m, options_.nativeCellTypes);
+        topo_ = std::move(t);
+    }
+    return *topo_;
+}
+
+void VtkSeries::writeCells(const Mesh& m, double time, int index,
+                           const std::vector<FieldView>& cellFields) {
+    if (kind_ == Kind::surfaces)
+        throw std::runtime_error("VTK output: series '" + basename_ + "' holds surfaces");
+    const std::string stem = basename_ + "_" + std::to_string(index);
+    if (m.comm.parallel()) {
+        writeCellPieces(
+            m, [&]() -> const CellTopology& { return topology(m); }, dir_, stem, cellFields, time,
+            options_);
+        finishStep(m.comm, Kind::cells, index, time, stem + ".pvtu");
+        return;
+    }
+    const auto components = checkFields(cellFields, static_cast<std::size_t>(m.nCells),
+                                        static_cast<std::size_t>(m.nCellsWithGhosts()), "cell");
+    auto grid = makeGrid(m, topology(m), cellFields, components);
+    addTimeValue(grid, time);
+    const std::string file = stem + ".vtu";
+    auto w = Ptr<vtkXMLUnstructuredGridWriter>::New();
+    w->SetInputData(grid);
+    runWriter(w, dir_ / file, options_);
+    kind_ = Kind::cells;
+    addStep(index, time, file);
+    writeCollection();
+}
+
+void VtkSeries::writeSurfaces(const Mesh& m, double time, int index,
+                              const std::vector<int>& patchIds,
+                              const std::vector<FieldView>& faceFields) {
+    if (kind_ == Kind::cells)
+        throw std::runtime_error("VTK output: series '" + basename_ + "' holds cells");
+    const std::string stem = basename_ + "_" + std::to_string(index);
+    if (m.comm.parallel()) {
+        std::vector<int> components;
+        const std::string error = attempt([&] {
+            const auto nPoly = countPatchFaces(m, patchIds).first;
+            components = checkFields(faceFields, nPoly, nPoly, "face");
+        });
+        throwIfAnyFailed(m.comm, error);
+        components = agreeComponents(m.comm, components);
+        writePieces(
+            m.comm, dir_, stem, false,
+            [&]() -> Ptr<vtkPointSet> {
+                return makeSurface(m, time, patchIds, faceFields, components);
+            },
+            options_, time);
+        finishStep(m.comm, Kind::surfaces, index, time, stem + ".pvtp");
+        return;
+    }
+    const auto nPoly = countPatchFaces(m, patchIds).first;
+    const auto components = checkFields(faceFields, nPoly, nPoly, "face");
+    auto pd = makeSurface(m, time, patchIds, faceFields, components);
+    const std::string file = stem + ".vtp";
     auto w = Ptr<vtkXMLPolyDataWriter>::New();
     w->SetInputData(pd);
     runWriter(w, dir_ / file, options_);
     kind_ = Kind::surfaces;
     addStep(index, time, file);
     writeCollection();
+}
+
+void VtkSeries::finishStep(const mesh::Communicator& comm, Kind kind, int index, double time,
+                           const std::string& file) {
+    // every rank keeps the same steps; rank 0 alone writes the collection
+    kind_ = kind;
+    addStep(index, time, file);
+    throwIfAnyFailed(comm, comm.master() ? attempt([&] { writeCollection(); }) : std::string());
 }
 
 void VtkSeries::addStep(int index, double time, const std::string& file) {
@@ -574,7 +886,41 @@ void VtkSeries::writeCollection() const {
     writeTextAtomically(collectionFile(), [&](std::ostream& out) { out << text; });
 }
 
-void VtkSeries::resume(double time) {
+void VtkSeries::resume(double time, const mesh::Communicator& comm) {
+    if (!comm.parallel()) {
+        readCollection(time);
+        return;
+    }
+    // rank 0 reads and rewrites the collection (the others may not even see the directory's
+    // files yet) and sends them its steps: "kind\n" then "index time file\n" per step
+    std::string packed, error;
+    if (comm.master())
+        error = attempt([&] {
+            readCollection(time);
+            packed = std::to_string(static_cast<int>(kind_)) + "\n";
+            for (const auto& s : steps_)
+                packed += std::to_string(s.index) + " " + roundTrip(s.time) + " " + s.file + "\n";
+        });
+    throwIfAnyFailed(comm, error);
+    int length = static_cast<int>(packed.size());
+    MPI_Bcast(&length, 1, MPI_INT, 0, comm.comm());
+    packed.resize(static_cast<std::size_t>(length));
+    MPI_Bcast(packed.data(), length, MPI_CHAR, 0, comm.comm());
+    if (comm.master()) return;
+    steps_.clear();
+    std::istringstream in(packed);
+    std::string line;
+    std::getline(in, line);
+    kind_ = static_cast<Kind>(std::stoi(line));
+    while (std::getline(in, line)) {
+        const auto a = line.find(' '), b = line.find(' ', a + 1);
+        Step s{std::stoi(line.substr(0, a)), 0.0, line.substr(b + 1)};
+        std::from_chars(line.data() + a + 1, line.data() + b, s.time);
+        steps_.push_back(s);
+    }
+}
+
+void VtkSeries::readCollection(double time) {
     steps_.clear();
     const auto pvd = collectionFile();
     if (!std::filesystem::exists(pvd)) return;
@@ -605,8 +951,9 @@ void VtkSeries::resume(double time) {
                              : std::from_chars_result{nullptr, std::errc::invalid_argument};
         if (r.ec != std::errc() || r.ptr != f.data() + dot)
             throw std::runtime_error("VTK output: " + name + ": unexpected file name '" + f + "'");
+        // a run may continue on another number of ranks: .vtu and .pvtu steps mix
         const std::string ext = f.substr(dot);
-        const Kind k2 = ext == ".vtp" ? Kind::surfaces : Kind::cells;
+        const Kind k2 = ext == ".vtp" || ext == ".pvtp" ? Kind::surfaces : Kind::cells;
         if (kind_ != Kind::unset && kind_ != k2)
             throw std::runtime_error("VTK output: " + name + " mixes cells and surfaces");
         if (t <= time) {
@@ -617,14 +964,30 @@ void VtkSeries::resume(double time) {
     writeCollection();
 }
 
-void writeMeshVtu(const Mesh& m, const std::filesystem::path& file,
-                  const std::vector<FieldView>& cellFields, const VtkOptions& options) {
+std::filesystem::path writeMeshVtu(const Mesh& m, const std::filesystem::path& file,
+                                   const std::vector<FieldView>& cellFields,
+                                   const VtkOptions& options) {
     CellTopology topo;
+    if (m.comm.parallel()) {
+        const auto dir = file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
+        const std::string stem = file.stem().string();
+        writeCellPieces(
+            m,
+            [&]() -> const CellTopology& {
+                topo.build(m, options.nativeCellTypes);
+                return topo;
+            },
+            dir, stem, cellFields, std::nullopt, options);
+        return dir / (stem + ".pvtu");
+    }
     topo.build(m, options.nativeCellTypes);
-    auto grid = makeGrid(m, topo, cellFields);
+    const auto components = checkFields(cellFields, static_cast<std::size_t>(m.nCells),
+                                        static_cast<std::size_t>(m.nCellsWithGhosts()), "cell");
+    auto grid = makeGrid(m, topo, cellFields, components);
     auto w = Ptr<vtkXMLUnstructuredGridWriter>::New();
     w->SetInputData(grid);
     runWriter(w, file, options);
+    return file;
 }
 
 } // namespace freerun::io

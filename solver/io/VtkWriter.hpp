@@ -11,10 +11,20 @@
 // Periodic (cyclic) faces use the neighbour cell's own copy of the face, so cells on both
 // sides of a period stay closed.
 //
-// Parallel output (later, not implemented): each rank writes its owned cells as the piece
-// `<basename>_<index>/<basename>_<index>_<rank>.vtu` with the same builder, rank 0 writes
-// `<basename>_<index>.pvtu` naming the pieces, and the .pvd lists the .pvtu. Nothing in
-// this interface assumes a single piece; ghost cells are never written.
+// Parallel output: on a mesh distributed over N > 1 ranks (mesh.comm), every write is
+// collective. Each rank writes its owned cells (never ghosts) as the piece
+// `<basename>_<index>/<basename>_<index>_<rank>.vtu` with the same builder and the points
+// those cells use, and rank 0 writes `<basename>_<index>.pvtu` naming the N pieces with the
+// PDataArray declarations; surfaces likewise (`.vtp` pieces of each rank's own faces, possibly
+// none, and a `.pvtp`). Rank 0 alone writes the .pvd, which lists the .pvtu/.pvtp; every rank
+// keeps the same steps(). A processor face belongs to its local owner only; a periodic
+// processor face is stored from the owner's side, so the cyclic shadow logic still closes
+// the cells. The pieces go through VTK's serial XML writers and the small summary file is
+// written here: VTK's parallel writers would need a vtkMultiProcessController to learn which
+// pieces the other ranks wrote, and would name the pieces after the temporary file name.
+// Every file is written to a temporary name and renamed; if any rank fails, all ranks throw
+// the same error and no summary names a missing piece. One rank (N = 1) writes exactly the
+// serial files above.
 
 #include "mesh/Mesh.hpp"
 
@@ -28,8 +38,11 @@
 namespace freerun::io {
 
 /// A named field to write: exactly one of `scalar` (one value per cell or face) and
-/// `vector` (one Vector3d per cell or face) is non-empty. The data are read during the call
-/// only (no copy is kept).
+/// `vector` (one Vector3d per cell or face) is non-empty. Cell fields hold nCells or
+/// nCellsWithGhosts() values (ghost values are ignored); face fields one value per written
+/// local face. The data are read during the call only (no copy is kept). On a distributed
+/// mesh every rank passes the same names in the same order (a rank without faces on the
+/// written patches passes empty spans).
 struct FieldView {
     std::string name;
     std::span<const double> scalar;
@@ -65,6 +78,7 @@ public:
     /// value per cell), then rewrites `<basename>.pvd`. Writing an index again replaces it.
     /// The cell topology is cached between calls on the same mesh; points are always taken
     /// fresh, so a moving mesh needs nothing special. Throws std::runtime_error.
+    /// Distributed mesh: collective; this rank's piece and, on rank 0, `<basename>_<index>.pvtu`.
     void writeCells(const mesh::Mesh& mesh, double time, int index,
                     const std::vector<FieldView>& cellFields);
 
@@ -72,12 +86,16 @@ public:
     /// `patchIds`, in that order (faces of a patch in mesh order), with an integer cell
     /// array "patch" (the mesh patch index) and `faceFields` (one value per such face in
     /// the same order); then rewrites `<basename>.pvd`.
+    /// Distributed mesh: collective; this rank's faces as a piece and, on rank 0, the .pvtp.
     void writeSurfaces(const mesh::Mesh& mesh, double time, int index,
                        const std::vector<int>& patchIds, const std::vector<FieldView>& faceFields);
 
     /// For a restart: reads the existing `<basename>.pvd` (if any) and keeps its steps with
-    /// time <= `time`, so the collection continues instead of starting over.
-    void resume(double time);
+    /// time <= `time`, so the collection continues instead of starting over. With a parallel
+    /// `comm` (the mesh's): collective; rank 0 reads and rewrites the .pvd and sends its steps
+    /// to the others. A collection may mix .vtu and .pvtu steps (a restart on another number
+    /// of ranks).
+    void resume(double time, const mesh::Communicator& comm = mesh::Communicator());
 
     /// Forget the cached cell topology (call if the same Mesh object changes topology).
     void invalidateTopology();
@@ -90,8 +108,13 @@ private:
     struct Topology;
     enum class Kind { unset, cells, surfaces };
 
+    const Topology& topology(const mesh::Mesh& m);
     void addStep(int index, double time, const std::string& file);
+    /// Distributed write: records the step on every rank, writes the .pvd on rank 0.
+    void finishStep(const mesh::Communicator& comm, Kind kind, int index, double time,
+                    const std::string& file);
     void writeCollection() const;
+    void readCollection(double time);
 
     std::filesystem::path dir_;
     std::string basename_;
@@ -102,7 +125,10 @@ private:
 };
 
 /// One-off volume file (for `freerun mesh`): all cells with `cellFields`, written atomically.
-void writeMeshVtu(const mesh::Mesh& mesh, const std::filesystem::path& file,
-                  const std::vector<FieldView>& cellFields, const VtkOptions& options = {});
+/// Distributed mesh: collective; the pieces `<stem>/<stem>_<rank>.vtu` next to `file` and,
+/// on rank 0, `<stem>.pvtu` in place of `file`. Returns the file that names the whole mesh.
+std::filesystem::path writeMeshVtu(const mesh::Mesh& mesh, const std::filesystem::path& file,
+                                   const std::vector<FieldView>& cellFields,
+                                   const VtkOptions& options = {});
 
 } // namespace freerun::io

@@ -394,6 +394,33 @@ TEST(VtkWriter, SurfacesHoldTheChosenPatchFacesInOrder) {
     expectNoTemporaries(d);
 }
 
+// a run restarted on one rank continues the collection of a parallel run: its .pvtu
+// (.pvtp) steps are kept and the new steps are .vtu (.vtp)
+TEST(VtkWriter, ResumeKeepsTheStepsOfAParallelRun) {
+    const fs::path d = scratchDir("vtk_resume_parallel");
+    const Mesh m = gradedBox();
+    auto pvd = [](const std::string& a, const std::string& b) {
+        return "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n"
+               "  <Collection>\n    <DataSet timestep=\"0.5\" file=\"" +
+               a + "\"/>\n    <DataSet timestep=\"1\" file=\"" + b +
+               "\"/>\n  </Collection>\n</VTKFile>\n";
+    };
+    freerun::testing::writeFile(d / "fields.pvd", pvd("fields_0.pvtu", "fields_1.pvtu"));
+    freerun::testing::writeFile(d / "surfaces.pvd", pvd("surfaces_0.pvtp", "surfaces_1.pvtp"));
+    VtkSeries fields(d, "fields"), surfaces(d, "surfaces");
+    fields.resume(0.7);
+    surfaces.resume(0.7);
+    ASSERT_EQ(fields.steps().size(), 1u);
+    EXPECT_EQ(fields.steps()[0].file, "fields_0.pvtu");
+    EXPECT_THROW(surfaces.writeCells(m, 0.9, 2, {}), std::runtime_error); // holds surfaces
+    fields.writeCells(m, 0.9, 2, {});
+    surfaces.writeSurfaces(m, 0.9, 2, {0}, {});
+    EXPECT_EQ(readPvd(d / "fields.pvd").files,
+              (std::vector<std::string>{"fields_0.pvtu", "fields_2.vtu"}));
+    EXPECT_EQ(readPvd(d / "surfaces.pvd").files,
+              (std::vector<std::string>{"surfaces_0.pvtp", "surfaces_2.vtp"}));
+}
+
 TEST(VtkWriter, BadInputThrowsAndLeavesNoFiles) {
     const fs::path d = scratchDir("vtk_bad");
     const Mesh m = gradedBox();
