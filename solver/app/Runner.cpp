@@ -98,13 +98,15 @@ public:
         : c_(c), fl_(fl), fields_(c.outputDirectory, "fields"),
           surfaces_(c.outputDirectory, "surfaces"), locator_(*c.mesh) {
         const bool restart = restartIteration >= 0;
-        if (!c.mesh->comm.master()) return; // histories are written by rank 0
         // residuals.csv is by iteration or step, forces.csv and the series by iteration or time
         const double restartAt = c.transient ? restartTime : double(restartIteration);
         const auto mode = restart ? io::CsvWriter::Mode::append : io::CsvWriter::Mode::truncate;
+        if (restart) { // collective
+            fields_.resume(restartAt, c.mesh->comm);
+            surfaces_.resume(restartAt, c.mesh->comm);
+        }
+        if (!c.mesh->comm.master()) return; // histories are written by rank 0
         if (restart) {
-            fields_.resume(restartAt);
-            surfaces_.resume(restartAt);
             trimHistory(c.outputDirectory / "residuals.csv", restartIteration);
             trimHistory(c.outputDirectory / "forces.csv", restartAt);
         }
@@ -148,7 +150,6 @@ public:
     }
 
     void fields(double t, int index) {
-        if (c_.mesh->comm.parallel()) return; // parallel VTK pieces: in progress
         const auto ps = fl_.staticPressureCells();
         std::vector<double> prgh(fl_.p.cells.size());
         for (std::size_t i = 0; i < prgh.size(); ++i)
