@@ -1,22 +1,52 @@
 #include "Restart.hpp"
 
+#include <map>
 #include <stdexcept>
 
 namespace freerun::app {
 
 namespace {
 
+using io::CheckpointIndex;
 using mesh::Vec3;
 
-io::CheckpointArray scalars(const std::vector<double>& v) {
-    return {1, v};
+// What a row of each dataset is: written as the datasets' `index` attribute, and told to
+// the reader for files from before the attribute.
+const std::map<std::string, CheckpointIndex>& layout() {
+    static const std::map<std::string, CheckpointIndex> l{
+        {"U_cells", CheckpointIndex::cell},
+        {"U_old", CheckpointIndex::cell},
+        {"U_old_old", CheckpointIndex::cell},
+        {"p_cells", CheckpointIndex::cell},
+        {"grad_p", CheckpointIndex::cell},
+        {"phi", CheckpointIndex::signedFace},
+        {"phi_old", CheckpointIndex::signedFace},
+        {"phi_old_old", CheckpointIndex::signedFace},
+        {"U_boundary", CheckpointIndex::boundaryFace},
+        {"U_patch_values", CheckpointIndex::boundaryFace},
+        {"p_boundary", CheckpointIndex::boundaryFace},
+        {"p_patch_values", CheckpointIndex::boundaryFace},
+    };
+    return l;
 }
 
-io::CheckpointArray vectors(const std::vector<Vec3>& v) {
-    io::CheckpointArray a{3, {}};
+io::CheckpointArray scalars(const std::string& name, const std::vector<double>& v) {
+    return {1, v, layout().at(name)};
+}
+
+io::CheckpointArray vectors(const std::string& name, const std::vector<Vec3>& v) {
+    io::CheckpointArray a{3, {}, layout().at(name)};
     a.values.reserve(3 * v.size());
     for (const Vec3& x : v) a.values.insert(a.values.end(), {x.x(), x.y(), x.z()});
     return a;
+}
+
+// Rows of the cell arrays: the local cells with or without ghosts (a checkpoint read on a
+// mesh part has the ghosts, one made from a flow state may not).
+std::size_t cellRows(const io::CheckpointData& d, const std::string& name, std::size_t owned,
+                     std::size_t withGhosts) {
+    const auto it = d.arrays.find(name);
+    return it != d.arrays.end() && it->second.rows() == owned ? owned : withGhosts;
 }
 
 std::vector<double> scalarsOf(const io::CheckpointData& d, const std::string& name, std::size_t n) {
@@ -28,6 +58,11 @@ std::vector<Vec3> vectorsOf(const io::CheckpointData& d, const std::string& name
     std::vector<Vec3> v(n);
     for (std::size_t i = 0; i < n; ++i) v[i] = Vec3(a[3 * i], a[3 * i + 1], a[3 * i + 2]);
     return v;
+}
+
+// The first n rows (the owned cells of a state with ghosts, for a flow that keeps none).
+template <class T> void fitRows(std::vector<T>& v, std::size_t n) {
+    if (n < v.size()) v.resize(n);
 }
 
 const char* algorithmName(flow::Algorithm a) {
@@ -48,6 +83,7 @@ io::CheckpointData makeCheckpoint(const flow::IncompressibleFlow& fl, const Case
                                   const RunLoopState& loop) {
     io::CheckpointData d;
     d.mesh = c.meshIdentity;
+    d.localMesh = c.mesh.get();
     d.transient = c.transient;
     d.algorithm = algorithmName(c.flow.algorithm);
     const flow::FlowState st = fl.state();
@@ -58,66 +94,90 @@ io::CheckpointData makeCheckpoint(const flow::IncompressibleFlow& fl, const Case
     d.nextWriteTime = loop.nextWriteTime;
     d.firstResidual = loop.firstResidual;
     d.kineticEnergyInitial = loop.kineticEnergyInitial;
-    d.arrays["U_cells"] = vectors(st.U);
-    d.arrays["U_boundary"] = vectors(st.Uboundary);
-    d.arrays["U_patch_values"] = vectors(st.UpatchValues);
-    d.arrays["U_old"] = vectors(st.Uold);
-    d.arrays["U_old_old"] = vectors(st.UoldOld);
-    d.arrays["p_cells"] = scalars(st.p);
-    d.arrays["p_boundary"] = scalars(st.pboundary);
-    d.arrays["p_patch_values"] = scalars(st.ppatchValues);
-    d.arrays["phi"] = scalars(st.phi);
-    d.arrays["phi_old"] = scalars(st.phiOld);
-    d.arrays["phi_old_old"] = scalars(st.phiOldOld);
-    d.arrays["grad_p"] = vectors(st.gradP);
+    d.arrays["U_cells"] = vectors("U_cells", st.U);
+    d.arrays["U_boundary"] = vectors("U_boundary", st.Uboundary);
+    d.arrays["U_patch_values"] = vectors("U_patch_values", st.UpatchValues);
+    d.arrays["U_old"] = vectors("U_old", st.Uold);
+    d.arrays["U_old_old"] = vectors("U_old_old", st.UoldOld);
+    d.arrays["p_cells"] = scalars("p_cells", st.p);
+    d.arrays["p_boundary"] = scalars("p_boundary", st.pboundary);
+    d.arrays["p_patch_values"] = scalars("p_patch_values", st.ppatchValues);
+    d.arrays["phi"] = scalars("phi", st.phi);
+    d.arrays["phi_old"] = scalars("phi_old", st.phiOld);
+    d.arrays["phi_old_old"] = scalars("phi_old_old", st.phiOldOld);
+    d.arrays["grad_p"] = vectors("grad_p", st.gradP);
     return d;
 }
 
 io::CheckpointData loadCheckpoint(const std::filesystem::path& file, const CaseSetup& c) {
-    io::CheckpointData d = io::readCheckpoint(file);
+    io::CheckpointReadOptions options;
+    options.mesh = &c.meshIdentity; // checked before any dataset is read
+    options.untagged = layout();
+    io::CheckpointData d = io::readCheckpoint(file, *c.mesh, options);
     const std::string where = "checkpoint '" + file.string() + "': ";
-    const io::MeshIdentity& here = c.meshIdentity;
-    if (!(d.mesh == here))
-        throw io::CheckpointError(where + "written on a different mesh (" + io::describe(d.mesh) +
-                                  ") than the case's (" + io::describe(here) + ")");
     if (d.transient != c.transient)
         throw io::CheckpointError(where + "a " + (d.transient ? "transient" : "steady") +
                                   " checkpoint (algorithm " + d.algorithm + ") for a " +
                                   (c.transient ? "transient" : "steady") + " case (algorithm " +
                                   algorithmName(c.flow.algorithm) + ")");
+    // every dataset present with the mesh's sizes; the same file on every rank, so the same
+    // outcome (any() keeps a rank from going on alone all the same)
+    std::string error;
     try {
-        (void)flowState(d); // every dataset present with the mesh's sizes
+        (void)flowState(d);
     } catch (const io::CheckpointError& e) {
-        throw io::CheckpointError(where + e.what());
+        error = where + e.what();
     }
+    if (c.mesh->comm.any(!error.empty()))
+        throw io::CheckpointError(
+            !error.empty() ? error : where + "a dataset is malformed on another rank");
     return d;
 }
 
 flow::FlowState flowState(const io::CheckpointData& d) {
-    const auto nc = static_cast<std::size_t>(d.mesh.cells);
-    const auto nf = static_cast<std::size_t>(d.mesh.faces);
-    const auto nb = static_cast<std::size_t>(d.mesh.faces - d.mesh.internalFaces);
+    std::size_t nc, ncg, nf, nb;
+    if (d.localMesh) { // local rows of a mesh part
+        const mesh::Mesh& m = *d.localMesh;
+        nc = static_cast<std::size_t>(m.nCells);
+        ncg = static_cast<std::size_t>(m.nCellsWithGhosts());
+        nf = static_cast<std::size_t>(m.nFaces());
+        nb = static_cast<std::size_t>(m.nFaces() - m.nInternalFaces());
+    } else { // global rows of the file
+        nc = ncg = static_cast<std::size_t>(d.mesh.cells);
+        nf = static_cast<std::size_t>(d.mesh.faces);
+        nb = static_cast<std::size_t>(d.mesh.faces - d.mesh.internalFaces);
+    }
+    auto cells = [&](const std::string& name) { return cellRows(d, name, nc, ncg); };
     flow::FlowState st;
-    st.U = vectorsOf(d, "U_cells", nc);
+    st.U = vectorsOf(d, "U_cells", cells("U_cells"));
     st.Uboundary = vectorsOf(d, "U_boundary", nb);
     st.UpatchValues = vectorsOf(d, "U_patch_values", nb);
-    st.Uold = vectorsOf(d, "U_old", nc);
-    st.UoldOld = vectorsOf(d, "U_old_old", nc);
-    st.p = scalarsOf(d, "p_cells", nc);
+    st.Uold = vectorsOf(d, "U_old", cells("U_old"));
+    st.UoldOld = vectorsOf(d, "U_old_old", cells("U_old_old"));
+    st.p = scalarsOf(d, "p_cells", cells("p_cells"));
     st.pboundary = scalarsOf(d, "p_boundary", nb);
     st.ppatchValues = scalarsOf(d, "p_patch_values", nb);
     st.phi = scalarsOf(d, "phi", nf);
     st.phiOld = scalarsOf(d, "phi_old", nf);
     st.phiOldOld = scalarsOf(d, "phi_old_old", nf);
     const auto it = d.arrays.find("grad_p");
-    if (it != d.arrays.end() && !it->second.values.empty()) st.gradP = vectorsOf(d, "grad_p", nc);
+    if (it != d.arrays.end() && !it->second.values.empty())
+        st.gradP = vectorsOf(d, "grad_p", cells("grad_p"));
     st.time = d.time;
     st.steps = static_cast<int>(d.step);
     return st;
 }
 
 RunLoopState applyCheckpoint(const io::CheckpointData& d, flow::IncompressibleFlow& fl) {
-    fl.setState(flowState(d));
+    flow::FlowState st = flowState(d);
+    // the cell arrays as the flow keeps them: owned cells, or owned and ghosts
+    const flow::FlowState now = fl.state();
+    fitRows(st.U, now.U.size());
+    fitRows(st.Uold, now.Uold.size());
+    fitRows(st.UoldOld, now.UoldOld.size());
+    fitRows(st.p, now.p.size());
+    if (!st.gradP.empty()) fitRows(st.gradP, now.gradP.empty() ? now.p.size() : now.gradP.size());
+    fl.setState(st);
     RunLoopState loop;
     loop.iteration = static_cast<int>(d.iteration);
     loop.fieldWriteIndex = static_cast<int>(d.fieldWriteIndex);

@@ -19,17 +19,24 @@ struct RunLoopState {
     double kineticEnergyInitial = 0;
 };
 
+/// This rank's part of the checkpoint: arrays local to *c.mesh (localMesh, so that
+/// io::writeCheckpoint(file, data) writes it collectively over c.mesh->comm), each tagged
+/// with its index (cells, signed face fluxes, boundary faces).
 io::CheckpointData makeCheckpoint(const flow::IncompressibleFlow& flow, const CaseSetup& c,
                                   const RunLoopState& loop);
 
-/// Reads `file` and checks it fits the case: the same mesh and the same steady/transient
-/// mode. Throws io::CheckpointError naming the file and the mismatch (exit code 2).
+/// Reads this rank's rows of `file` (collective over c.mesh->comm; any number of ranks,
+/// whatever the number it was written on) and checks it fits the case: the same mesh and
+/// the same steady/transient mode. Throws io::CheckpointError naming the file and the
+/// mismatch (exit code 2), on every rank alike.
 io::CheckpointData loadCheckpoint(const std::filesystem::path& file, const CaseSetup& c);
 
-/// Restores the flow state of a checkpoint that loadCheckpoint accepted.
+/// Restores the flow state of a checkpoint that loadCheckpoint accepted (cell arrays cut to
+/// the rows the flow keeps: the owned cells, or owned and ghosts).
 RunLoopState applyCheckpoint(const io::CheckpointData& data, flow::IncompressibleFlow& flow);
 
-/// The flow state stored in a checkpoint (for comparisons in tests and tools).
+/// The flow state stored in a checkpoint (for comparisons in tests and tools): local rows
+/// if the data has a localMesh (cell arrays with or without ghosts), else global rows.
 flow::FlowState flowState(const io::CheckpointData& data);
 
 } // namespace freerun::app
