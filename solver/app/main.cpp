@@ -16,10 +16,12 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <omp.h>
 #include <optional>
 #include <string>
+#include <sys/wait.h>
 #include <unistd.h>
 #include <vector>
 
@@ -136,9 +138,17 @@ bool launchedByMpi() {
            std::getenv("PMIX_RANK");
 }
 
-// `--np N` outside mpirun: replace this process by `mpirun -np N <this program> <args>`
-// without --np; mpirun returns the ranks' exit code.
-[[noreturn]] void relaunchUnderMpirun(int np, int argc, char** argv) {
+// `--np N` outside mpirun: run `mpirun -np N <this program> <args>` without --np as a child
+// and return the ranks' exit code. mpirun itself reports 1 when it was signalled, so rank 0
+// leaves its exit code in FREERUN_EXIT_FILE; SIGINT/SIGTERM sent to this process are passed
+// on to mpirun, which forwards them to the ranks (they finish the step, write a checkpoint
+// and exit 4).
+pid_t mpirunChild = -1;
+void forwardSignal(int sig) {
+    if (mpirunChild > 0) kill(mpirunChild, sig);
+}
+
+int runUnderMpirun(int np, int argc, char** argv) {
     std::vector<std::string> args{"mpirun"};
     if (geteuid() == 0) args.push_back("--allow-run-as-root");
     args.insert(args.end(), {"--oversubscribe", "-np", std::to_string(np)});
@@ -156,10 +166,33 @@ bool launchedByMpi() {
     std::vector<char*> cargs;
     for (auto& s : args) cargs.push_back(s.data());
     cargs.push_back(nullptr);
+    const std::string exitFile =
+        (std::filesystem::temp_directory_path() / ("freerun-exit-" + std::to_string(getpid())))
+            .string();
+    std::filesystem::remove(exitFile);
+    setenv("FREERUN_EXIT_FILE", exitFile.c_str(), 1);
     std::cout.flush();
-    execvp("mpirun", cargs.data());
-    throw std::runtime_error(std::string("--np: cannot start mpirun: ") + std::strerror(errno) +
-                             " (install openmpi-bin)");
+    mpirunChild = fork();
+    if (mpirunChild < 0)
+        throw std::runtime_error(std::string("--np: fork: ") + std::strerror(errno));
+    if (mpirunChild == 0) {
+        execvp("mpirun", cargs.data());
+        std::cerr << "freerun: --np: cannot start mpirun: " << std::strerror(errno)
+                  << " (install openmpi-bin)\n";
+        _exit(2);
+    }
+    std::signal(SIGINT, forwardSignal);
+    std::signal(SIGTERM, forwardSignal);
+    int status = 0;
+    while (waitpid(mpirunChild, &status, 0) < 0 && errno == EINTR) {
+    }
+    int code = WIFEXITED(status) ? WEXITSTATUS(status) : 1;
+    std::ifstream in(exitFile);
+    int ranks = -1;
+    if (in >> ranks) code = ranks;
+    in.close();
+    std::filesystem::remove(exitFile);
+    return code;
 }
 
 int runCommand(const Args& a, const freerun::mesh::Communicator& world) {
@@ -236,7 +269,7 @@ int main(int argc, char** argv) {
                 std::cerr.setstate(std::ios::failbit);
             }
         } else if (a.np > 1 && (a.command == "run" || a.command == "check")) {
-            relaunchUnderMpirun(a.np, argc, argv);
+            return runUnderMpirun(a.np, argc, argv);
         }
         if (a.command.empty() || a.command == "--help" || a.command == "help") {
             std::cout << kUsage;
@@ -252,7 +285,10 @@ int main(int argc, char** argv) {
         }
         if (a.command != "run" && a.command != "check" && a.command != "mesh")
             throw UsageError("unknown command '" + a.command + "' (expected run, check or mesh)");
-        return runCommand(a, world);
+        const int code = runCommand(a, world);
+        if (const char* f = std::getenv("FREERUN_EXIT_FILE"); f && world.master())
+            std::ofstream(f) << code << "\n";
+        return code;
     } catch (const UsageError& e) {
         std::cerr << "freerun: " << e.what() << "\n(see freerun --help)\n";
         return 2;

@@ -6,13 +6,20 @@
 
 #include "../TestFiles.hpp"
 
+#include <gtest/gtest.h>
+
 #include <array>
+#include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
+#include <vector>
 
 namespace freerun::testing {
 
@@ -31,6 +38,48 @@ inline CommandResult runFreerun(const std::string& args) {
     const int status = pclose(p);
     r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     return r;
+}
+
+/// Starts `freerun <args>` (stdout discarded), waits until `residuals` has more than
+/// `rows` lines (or 30 s), sends SIGTERM and returns the exit code (-1 if it did not exit).
+inline int runAndInterrupt(const std::vector<std::string>& args,
+                           const std::filesystem::path& residuals, int rows) {
+    const pid_t pid = fork();
+    if (pid < 0) return -1;
+    if (pid == 0) {
+        std::vector<const char*> argv{FREERUN_EXE};
+        for (const auto& a : args) argv.push_back(a.c_str());
+        argv.push_back(nullptr);
+        if (!std::freopen("/dev/null", "w", stdout)) _exit(126);
+        execv(FREERUN_EXE, const_cast<char* const*>(argv.data()));
+        _exit(127);
+    }
+    for (int i = 0; i < 3000; ++i) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        if (std::filesystem::exists(residuals) && lineCount(slurp(residuals)) > rows) break;
+    }
+    kill(pid, SIGTERM);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+/// The interrupted-run experiment: `run deck opts` uninterrupted into `full`, then again
+/// into `part` stopped by SIGTERM after 12 history rows, which must exit 4 with status
+/// "interrupted". Returns opts as command-line text, for the restart.
+inline std::string runFullThenInterrupted(const std::string& deck,
+                                          const std::vector<std::string>& opts,
+                                          const std::filesystem::path& full,
+                                          const std::filesystem::path& part) {
+    std::string optText;
+    for (const auto& o : opts) optText += " " + o;
+    const auto r = runFreerun("run " + deck + optText + " --set output.directory=" + full.string());
+    EXPECT_EQ(r.exitCode, 0) << r.output;
+    std::vector<std::string> args{"run", deck};
+    args.insert(args.end(), opts.begin(), opts.end());
+    args.insert(args.end(), {"--set", "output.directory=" + part.string()});
+    EXPECT_EQ(runAndInterrupt(args, part / "residuals.csv", 12), 4);
+    return optText;
 }
 
 inline io::Json readJson(const std::filesystem::path& p) {

@@ -145,35 +145,8 @@ TEST(Restart, SigtermLeavesACheckpointThatFinishesLikeAnUninterruptedRun) {
     const std::vector<std::string> opts{
         "--threads", "1",          "--set", "mesh.cells=[48,48,1]",
         "--set",     "time.end=2", "--set", "output.checkpoint_interval=7"};
-    std::string optText;
-    for (const auto& o : opts) optText += " " + o;
-    auto r = runFreerun("run " + deck + optText + outDir(full));
-    ASSERT_EQ(r.exitCode, 0) << r.output;
-
-    const pid_t pid = fork();
-    ASSERT_GE(pid, 0);
-    if (pid == 0) {
-        const std::string out = "output.directory=" + part.string();
-        std::vector<const char*> argv{FREERUN_EXE, "run", deck.c_str()};
-        for (const auto& o : opts) argv.push_back(o.c_str());
-        argv.push_back("--set");
-        argv.push_back(out.c_str());
-        argv.push_back(nullptr);
-        if (!std::freopen("/dev/null", "w", stdout)) _exit(126);
-        execv(FREERUN_EXE, const_cast<char* const*>(argv.data()));
-        _exit(127);
-    }
     // stop it once it has done a few steps (residuals.csv has a header and > 10 rows)
-    for (int i = 0; i < 1000; ++i) {
-        std::this_thread::sleep_for(std::chrono::milliseconds(10));
-        const auto f = part / "residuals.csv";
-        if (fs::exists(f) && lineCount(slurp(f)) > 12) break;
-    }
-    kill(pid, SIGTERM);
-    int status = 0;
-    waitpid(pid, &status, 0);
-    ASSERT_TRUE(WIFEXITED(status));
-    EXPECT_EQ(WEXITSTATUS(status), 4);
+    const std::string optText = runFullThenInterrupted(deck, opts, full, part);
     const auto s = readJson(part / "summary.json");
     EXPECT_EQ(s.at("status").asString(), "interrupted");
     const CheckpointData stopped = readCheckpoint(part / "checkpoint.h5");
@@ -184,8 +157,8 @@ TEST(Restart, SigtermLeavesACheckpointThatFinishesLikeAnUninterruptedRun) {
     for (const auto& e : fs::directory_iterator(part))
         EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << e.path();
 
-    r = runFreerun("run " + deck + optText + outDir(part) + " --restart " +
-                   (part / "checkpoint.h5").string());
+    const auto r = runFreerun("run " + deck + optText + outDir(part) + " --restart " +
+                              (part / "checkpoint.h5").string());
     ASSERT_EQ(r.exitCode, 0) << r.output;
     const CheckpointData a = readCheckpoint(full / "checkpoint.h5");
     const CheckpointData b = readCheckpoint(part / "checkpoint.h5");
