@@ -122,6 +122,11 @@ struct Parts {
     Mesh part = mesh::distribute(box(), world);
     std::vector<double> phiWhole = wholeFlux(whole);
     std::vector<double> phiPart = partFlux(part, phiWhole);
+    // the same fields on the whole mesh (w) and on this rank's part (p)
+    ScalarField sw = makeField<double>(whole, sfun, phiWhole);
+    ScalarField sp = makeField<double>(part, sfun, phiPart);
+    VectorField uw = makeField<Vec3>(whole, vfun, phiWhole);
+    VectorField up = makeField<Vec3>(part, vfun, phiPart);
 };
 
 Parts& parts() {
@@ -144,10 +149,8 @@ TEST(OperatorsParallel, PartitionCutsThePeriodicPair) {
 
 TEST(OperatorsParallel, GradientsAndLimitersEqualTheWholeMesh) {
     auto& P = parts();
-    auto sw = makeField<double>(P.whole, sfun, P.phiWhole);
-    auto sp = makeField<double>(P.part, sfun, P.phiPart);
-    auto uw = makeField<Vec3>(P.whole, vfun, P.phiWhole);
-    auto up = makeField<Vec3>(P.part, vfun, P.phiPart);
+    const auto &sw = P.sw, &sp = P.sp;
+    const auto &uw = P.uw, &up = P.up;
     for (auto method : {GradientMethod::gauss, GradientMethod::leastSquares,
                         GradientMethod::leastSquaresWeighted})
         for (auto limiter : {GradientLimiter::none, GradientLimiter::barthJespersen,
@@ -167,10 +170,8 @@ TEST(OperatorsParallel, GradientsAndLimitersEqualTheWholeMesh) {
 
 TEST(OperatorsParallel, MatricesAndFluxesEqualTheWholeMesh) {
     auto& P = parts();
-    auto sw = makeField<double>(P.whole, sfun, P.phiWhole);
-    auto sp = makeField<double>(P.part, sfun, P.phiPart);
-    auto uw = makeField<Vec3>(P.whole, vfun, P.phiWhole);
-    auto up = makeField<Vec3>(P.part, vfun, P.phiPart);
+    const auto &sw = P.sw, &sp = P.sp;
+    const auto &uw = P.uw, &up = P.up;
     const GradientScheme gw(P.whole, GradientMethod::leastSquares),
         gp(P.part, GradientMethod::leastSquares);
     const auto gsw = gw(sw), gsp = gp(sp);
