@@ -23,6 +23,8 @@ root="$(dirname "$here")"
 n="${N:-60}"
 np="${NP:-2}"
 max_iters="${MAX_ITERS:-5000}"
+# pressure solves sharing one BoomerAMG setup (GAMG keeps its agglomeration between solves)
+amg_reuse="${AMG_REUSE:-10}"
 exe="${FREERUN:-$root/build/release/freerun}"
 doc="${DOC:-$root/docs/performance.md}"
 [[ "$n" =~ ^[0-9]+$ && "$n" -ge 2 && "$np" =~ ^[0-9]+$ && "$np" -ge 2 ]] ||
@@ -66,7 +68,7 @@ solver:
   non_orthogonal_correctors: 0
   linear:
     U: {solver: bicgstab, preconditioner: ilu, tolerance: 1e-12, relative_tolerance: 0.01}
-    p: {solver: cg, preconditioner: amg, tolerance: 1e-12, relative_tolerance: 0.01}
+    p: {solver: cg, preconditioner: amg, tolerance: 1e-12, relative_tolerance: 0.01, amg_reuse: ${amg_reuse}}
 schemes:
   convection: linear_upwind
   gradient: least_squares
@@ -583,9 +585,9 @@ echo "$detail"
 echo "$model"
 
 [ -f "$doc" ] || printf '# Performance\n' > "$doc"
-$py - "$doc" "$table" "$model" "$(date -u +%Y-%m-%d)" "$(env -u OMP_NUM_THREADS nproc)" "$n" "$np" "$load0" <<'PY'
+$py - "$doc" "$table" "$model" "$(date -u +%Y-%m-%d)" "$(env -u OMP_NUM_THREADS nproc)" "$n" "$np" "$load0" "$amg_reuse" <<'PY'
 import sys, re
-doc, table, model, day, cores, n, np_, load0 = sys.argv[1:]
+doc, table, model, day, cores, n, np_, load0, amg_reuse = sys.argv[1:]
 text = open(doc).read()
 load = open("/proc/loadavg").read().split()[0]
 section = (f"<!-- cavity3d:begin -->\n"
@@ -595,8 +597,9 @@ section = (f"<!-- cavity3d:begin -->\n"
            f"and run by both codes from that polyMesh; lid 1 m/s, nu = 0.01 m^2/s (Re = 100), "
            f"steady laminar, linear-upwind convection, SIMPLEC / consistent SIMPLE with U "
            f"relaxation 0.9 and none on p, no non-orthogonal correctors. U: BiCGStab-DILU, relTol "
-           f"0.01, in both; p: OpenFOAM GAMG (GaussSeidel smoother) and freerun hypre "
-           f"BoomerAMG-PCG, relTol 0.01. Both stop when the initial (normalised) residuals of "
+           f"0.01, in both; p: OpenFOAM GAMG (GaussSeidel smoother, agglomeration kept between "
+           f"solves) and freerun hypre BoomerAMG-PCG with one setup per {amg_reuse} solves "
+           f"(`amg_reuse: {amg_reuse}`), relTol 0.01. Both stop when the initial (normalised) residuals of "
            f"all U components and of p are below 1e-5. One thread per process; {np_} ranks "
            f"with `mpirun -np {np_} simpleFoam -parallel` and `freerun run --np {np_}`.\n\n"
            f"{table.strip()}\n\n"

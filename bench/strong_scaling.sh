@@ -43,6 +43,8 @@ solver:
   tolerance: 1e-14
   relaxation: {U: 0.9, p: 1}
   non_orthogonal_correctors: 0
+  linear:
+    p: {amg_reuse: ${AMG_REUSE:-10}}
 schemes:
   convection: linear_upwind
   gradient: least_squares
@@ -113,15 +115,16 @@ PY
 )
 echo "$table"
 doc="$root/docs/performance.md"
-/usr/bin/python3 - "$doc" "$table" "$(date -u +%Y-%m-%d)" "$(nproc)" "$n" <<'PY'
+/usr/bin/python3 - "$doc" "$table" "$(date -u +%Y-%m-%d)" "$(nproc)" "$n" "${AMG_REUSE:-10}" <<'PY'
 import sys, re
-doc, table, day, cores, n = sys.argv[1:]
+doc, table, day, cores, n, reuse = sys.argv[1:]
 text = open(doc).read()
 load = open("/proc/loadavg").read().split()[0]
 section = (f"<!-- bench:scaling begin -->\n"
            f"Measured {day} by `bench/strong_scaling.sh` on this {cores}-core machine (load average "
            f"{load} when it finished): a {n}^3 lid-driven cavity box, Re = 100, "
-           f"steady SIMPLEC with linear-upwind convection, hypre BoomerAMG-PCG for p and DILU-BiCGStab for U; "
+           f"steady SIMPLEC with linear-upwind convection, hypre BoomerAMG-PCG for p (one setup per "
+           f"{reuse} solves, `amg_reuse`) and DILU-BiCGStab for U; "
            f"`freerun run --threads 1`, `--threads 2` and `--np 2 --threads 1`. Time per iteration is "
            f"(t(N + 2) - t(2)) / N from the runs' wall times, so setup and output cancel. The "
            f"split comes from `perf record` of the serial run.\n\n"

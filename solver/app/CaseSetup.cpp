@@ -93,6 +93,8 @@ core::SolverSettings linearSettings(const DeckNode& n) {
     s.tolerance = n["tolerance"].number();
     s.relativeTolerance = n["relative_tolerance"].number();
     s.maxIterations = n["max_iterations"].integer();
+    if (n.has("amg_reuse")) s.amgReuse = static_cast<int>(n["amg_reuse"].integer());
+    if (s.amgReuse > 1) s.amgCache = core::makeAmgHierarchy();
     return s;
 }
 

@@ -10,7 +10,35 @@
 
 namespace freerun::core {
 
+namespace {} // namespace
+
+// A BoomerAMG setup kept for later solves, with the matrix it was built on (its finest
+// level refers to it). Never destroyed at exit: hypre objects may not outlive MPI.
+struct AmgHierarchy {
+    const Mesh* mesh = nullptr;
+    HYPRE_IJMatrix A = nullptr;
+    HYPRE_Solver amg = nullptr;
+    int uses = 0;
+    void reset() {
+        if (amg) HYPRE_BoomerAMGDestroy(amg);
+        if (A) HYPRE_IJMatrixDestroy(A);
+        amg = nullptr;
+        A = nullptr;
+        uses = 0;
+    }
+    ~AmgHierarchy() { reset(); }
+};
+
+std::shared_ptr<AmgHierarchy> makeAmgHierarchy() {
+    return std::make_shared<AmgHierarchy>();
+}
+
 namespace {
+
+// The preconditioner "setup" of a solve that reuses a kept hierarchy: nothing to do.
+HYPRE_Int keptSetup(HYPRE_Solver, HYPRE_ParCSRMatrix, HYPRE_ParVector, HYPRE_ParVector) {
+    return 0;
+}
 
 // hypre objects for one solve; destroyed in reverse order.
 struct HypreSystem {
@@ -143,8 +171,23 @@ SolverStats solveHypreAmg(const LduMatrix& A, std::vector<double>& x, const std:
     HYPRE_IJMatrixGetObject(sys.A, reinterpret_cast<void**>(&parA));
     HYPRE_IJVectorGetObject(sys.b, reinterpret_cast<void**>(&parB));
     HYPRE_IJVectorGetObject(sys.x, reinterpret_cast<void**>(&parX));
-    const bool threeD = A.mesh().dimension == 3;
-    HYPRE_Solver amg = makeAmg(threeD);
+    if (s.solver != "cg" && s.solver != "bicgstab")
+        throw SolverError("preconditioner amg works with solver cg or bicgstab, not '" + s.solver +
+                          "'");
+    // a kept setup (amgReuse > 1) serves until it has served amgReuse solves; the decision is
+    // the same on every rank (the counter is)
+    AmgHierarchy* kept = s.amgReuse > 1 ? s.amgCache.get() : nullptr;
+    const bool reuse = kept && kept->amg && kept->mesh == &m && kept->uses < s.amgReuse;
+    HYPRE_Solver amg = nullptr;
+    if (reuse) {
+        amg = kept->amg;
+    } else {
+        if (kept) kept->reset();
+        amg = makeAmg(A.mesh().dimension == 3);
+    }
+    const auto setup = reuse ? reinterpret_cast<HYPRE_PtrToSolverFcn>(keptSetup)
+                             : reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSetup);
+    const auto apply = reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSolve);
     HYPRE_Solver krylov;
     const double nGlobal = static_cast<double>(m.comm.sum(static_cast<std::int64_t>(n)));
     const double atol = s.tolerance * norm / std::sqrt(nGlobal);
@@ -155,30 +198,33 @@ SolverStats solveHypreAmg(const LduMatrix& A, std::vector<double>& x, const std:
         HYPRE_PCGSetTol(krylov, s.relativeTolerance);
         HYPRE_PCGSetAbsoluteTol(krylov, atol);
         HYPRE_PCGSetTwoNorm(krylov, 1);
-        HYPRE_PCGSetPrecond(krylov, reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSolve),
-                            reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSetup), amg);
+        HYPRE_PCGSetPrecond(krylov, apply, setup, amg);
         HYPRE_ParCSRPCGSetup(krylov, parA, parB, parX);
         HYPRE_ParCSRPCGSolve(krylov, parA, parB, parX);
         HYPRE_PCGGetNumIterations(krylov, &iterations);
         HYPRE_ParCSRPCGDestroy(krylov);
-    } else if (s.solver == "bicgstab") {
+    } else {
         HYPRE_ParCSRBiCGSTABCreate(comm, &krylov);
         HYPRE_BiCGSTABSetMaxIter(krylov, s.maxIterations);
         HYPRE_BiCGSTABSetTol(krylov, s.relativeTolerance);
         HYPRE_BiCGSTABSetAbsoluteTol(krylov, atol);
-        HYPRE_BiCGSTABSetPrecond(krylov,
-                                 reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSolve),
-                                 reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSetup), amg);
+        HYPRE_BiCGSTABSetPrecond(krylov, apply, setup, amg);
         HYPRE_ParCSRBiCGSTABSetup(krylov, parA, parB, parX);
         HYPRE_ParCSRBiCGSTABSolve(krylov, parA, parB, parX);
         HYPRE_BiCGSTABGetNumIterations(krylov, &iterations);
         HYPRE_ParCSRBiCGSTABDestroy(krylov);
+    }
+    if (kept) {
+        if (!reuse) { // keep the new setup and the matrix its finest level refers to
+            kept->mesh = &m;
+            kept->amg = amg;
+            kept->A = sys.A;
+            sys.A = nullptr;
+        }
+        ++kept->uses;
     } else {
         HYPRE_BoomerAMGDestroy(amg);
-        throw SolverError("preconditioner amg works with solver cg or bicgstab, not '" + s.solver +
-                          "'");
     }
-    HYPRE_BoomerAMGDestroy(amg);
     HYPRE_ClearAllErrors(); // a non-converged Krylov solve is reported by our own residual
 
     std::vector<double> dx(n);

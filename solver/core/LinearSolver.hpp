@@ -14,9 +14,12 @@
 
 #include "LduMatrix.hpp"
 
+#include <memory>
 #include <string>
 
 namespace freerun::core {
+
+struct AmgHierarchy; // hypre's BoomerAMG setup kept between solves (HypreAmg.cpp)
 
 struct SolverSettings {
     std::string solver = "bicgstab";    ///< cg | bicgstab | gauss_seidel
@@ -24,7 +27,15 @@ struct SolverSettings {
     double tolerance = 1e-12;           ///< absolute, on the normalised residual
     double relativeTolerance = 0.01;    ///< relative to the initial residual
     int maxIterations = 1000;
+    /// AMG only: solves that share one BoomerAMG setup (1 = set up for every solve). The
+    /// setup is kept in `amgCache` (shared by copies of these settings), built on the matrix
+    /// of the first of them; later solves use it as the preconditioner of their own matrix.
+    int amgReuse = 1;
+    std::shared_ptr<AmgHierarchy> amgCache = nullptr;
 };
+
+/// An empty hierarchy cache for SolverSettings::amgCache.
+std::shared_ptr<AmgHierarchy> makeAmgHierarchy();
 
 struct SolverStats {
     double initialResidual = 0; ///< normalised (OpenFOAM definition)

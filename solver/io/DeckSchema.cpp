@@ -23,7 +23,8 @@ Schema linearSolver(std::vector<std::string> solvers, std::vector<std::string> p
                     const std::string& maxIterations) {
     const std::string solver = solvers.front();
     const std::string preconditioner = preconditioners.front();
-    return mapOf({
+    const bool amg = preconditioner == "amg";
+    std::vector<Field> fields{
         withDefault("solver", oneOf(std::move(solvers)), solver, "Krylov or stationary solver."),
         withDefault("preconditioner", oneOf(std::move(preconditioners)), preconditioner,
                     "Preconditioner of the solver."),
@@ -31,7 +32,13 @@ Schema linearSolver(std::vector<std::string> solvers, std::vector<std::string> p
         withDefault("relative_tolerance", number().ge(0).lt(1), "0.01",
                     "Stop when the residual fell by this factor (0 = absolute tolerance only)."),
         withDefault("max_iterations", integer().ge(1), maxIterations, "Iteration limit per solve."),
-    });
+    };
+    if (amg)
+        fields.push_back(withDefault(
+            "amg_reuse", integer().ge(1), "1",
+            "Solves that share one AMG setup (preconditioner amg): the setup is built on the "
+            "first of them and preconditions the later ones (1 = set up for every solve)."));
+    return mapOf(std::move(fields));
 }
 
 // ---- semantic checks ----
