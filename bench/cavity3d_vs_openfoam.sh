@@ -191,61 +191,6 @@ cp -r "$of" "$work/ofN"
 
 # --- memory of a process tree: the ranks' VmHWM (peak resident set, kept by the kernel),
 # sampled from /proc every 0.05 s; only growth in the last 0.05 s of a rank is missed
-cat > "$work/peakmem.py" <<'PY'
-import json, os, subprocess, sys, time
-out, name, interval = sys.argv[1], sys.argv[2], float(sys.argv[3])
-cmd = sys.argv[sys.argv.index("--") + 1:]
-
-def status(pid):
-    vals = {}
-    try:
-        with open(f"/proc/{pid}/status") as f:
-            for line in f:
-                k, _, v = line.partition(":")
-                if k in ("Name", "VmHWM", "VmRSS"):
-                    vals[k] = v.split()[0] if k == "Name" else int(v.split()[0])
-    except OSError:
-        pass
-    return vals
-
-def children():
-    kids = {}
-    for d in os.listdir("/proc"):
-        if d.isdigit():
-            try:
-                s = open(f"/proc/{d}/stat").read()
-            except OSError:
-                continue
-            kids.setdefault(int(s[s.rindex(")") + 2:].split()[1]), []).append(int(d))
-    return kids
-
-t0 = time.monotonic()
-proc = subprocess.Popen(cmd)
-hwm, max_rss, samples, tree, scanned = {}, 0, 0, [], -1.0
-while True:
-    # the descendants of the command (not the command itself: a launcher); the whole of
-    # /proc is scanned only once a second once ranks are seen, their status every sample
-    if not hwm or time.monotonic() - scanned > 1.0:
-        kids, tree, stack, scanned = children(), [], [proc.pid], time.monotonic()
-        while stack:
-            for c in kids.get(stack.pop(), []):
-                tree.append(c)
-                stack.append(c)
-    rss = 0
-    for pid in tree:
-        st = status(pid)
-        if st.get("Name") == name and "VmHWM" in st:
-            hwm[pid] = max(hwm.get(pid, 0), st["VmHWM"])
-            rss += st["VmRSS"]
-    max_rss, samples = max(max_rss, rss), samples + 1
-    if proc.poll() is not None:
-        break
-    time.sleep(interval)
-json.dump({"wall_s": time.monotonic() - t0, "rc": proc.returncode, "samples": samples,
-           "ranks_hwm_kB": sorted(hwm.values()), "sum_hwm_kB": sum(hwm.values()),
-           "max_sum_rss_kB": max_rss}, open(out, "w"), indent=1)
-sys.exit(proc.returncode)
-PY
 
 # --- the runs. Each code also runs 2 iterations (with the same final write), so that
 # time per iteration = (t(converged) - t(2)) / (iterations - 2) has setup and output out.
@@ -260,14 +205,14 @@ control_dict "$max_iters" > system/controlDict
 cd "$work/ofN"
 decomposePar -force > log.decomposePar 2>&1
 control_dict 2 > system/controlDict
-$py "$work/peakmem.py" mem-2.json simpleFoam 0.05 -- "${foam_mpirun[@]}" simpleFoam -parallel \
+$py "$here/peakmem.py" mem-2.json simpleFoam 0.05 -- "${foam_mpirun[@]}" simpleFoam -parallel \
   > log.simpleFoam-2 2>&1
 rm -rf processor*/2
 control_dict "$max_iters" > system/controlDict
 # the ranks under /usr/bin/time too: a check of the sampled peak memory (the rank number
 # is expanded by the sh of each rank)
 # shellcheck disable=SC2016
-$py "$work/peakmem.py" mem.json simpleFoam 0.05 -- "${foam_mpirun[@]}" \
+$py "$here/peakmem.py" mem.json simpleFoam 0.05 -- "${foam_mpirun[@]}" \
   sh -c 'exec /usr/bin/time -v -o "time.rank$OMPI_COMM_WORLD_RANK" simpleFoam -parallel' \
   > log.simpleFoam 2>&1
 reconstructPar -latestTime > log.reconstructPar 2>&1
@@ -279,7 +224,7 @@ cd "$work"
 /usr/bin/time -v "$exe" run case.yaml --threads 1 --set output.directory="$work/fr1" \
   > log.freerun 2> time.freerun
 frN=run
-if ! $py "$work/peakmem.py" "$work/mem.freerun-2.json" freerun 0.05 -- \
+if ! $py "$here/peakmem.py" "$work/mem.freerun-2.json" freerun 0.05 -- \
   "$exe" run case.yaml --np "$np" --threads 1 --set solver.max_iterations=2 \
   --set output.directory="$work/frN-2" > log.freerunN-2 2>&1; then
   if grep -q -- "unknown option '--np'" log.freerunN-2; then
@@ -290,7 +235,7 @@ if ! $py "$work/peakmem.py" "$work/mem.freerun-2.json" freerun 0.05 -- \
   echo "bench: freerun on $np ranks $frN"
 fi
 if [ "$frN" = run ]; then
-  if ! $py "$work/peakmem.py" "$work/mem.freerun.json" freerun 0.05 -- \
+  if ! $py "$here/peakmem.py" "$work/mem.freerun.json" freerun 0.05 -- \
     "$exe" run case.yaml --np "$np" --threads 1 --set output.directory="$work/frN" \
     > log.freerunN 2>&1; then
     frN="failed: exit code $($py -c "import json;print(json.load(open('$work/mem.freerun.json'))['rc'])"), see $work/log.freerunN"

@@ -16,6 +16,8 @@ solver:
   tolerance: 1e-5
   relaxation: {U: 0.9, p: 1}
   non_orthogonal_correctors: 0
+  linear:
+    p: {amg_reuse: 10}   # one BoomerAMG setup per 10 solves (GAMG keeps its agglomeration)
 schemes:
   convection: linear_upwind
   gradient: least_squares
