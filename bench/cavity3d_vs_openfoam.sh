@@ -190,7 +190,7 @@ EOF
 cp -r "$of" "$work/ofN"
 
 # --- memory of a process tree: the ranks' VmHWM (peak resident set, kept by the kernel),
-# sampled from /proc every 0.05 s; only growth in the last 0.05 s of a rank is missed
+# sampled from /proc every 0.05 s by bench/peakmem.py
 
 # --- the runs. Each code also runs 2 iterations (with the same final write), so that
 # time per iteration = (t(converged) - t(2)) / (iterations - 2) has setup and output out.

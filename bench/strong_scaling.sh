@@ -7,7 +7,9 @@
 # sampled by `perf record` to split the time between the linear solvers and the rest
 # (assembly, gradients, fluxes). The table replaces the "bench:scaling" section of
 # docs/performance.md.
-#   usage: bash bench/strong_scaling.sh [build-dir] [iterations]
+# Each configuration runs REPEAT times (default 3), interleaved; the table gives the fastest
+# and the slowest.
+#   usage: [REPEAT=3] bash bench/strong_scaling.sh [build-dir] [iterations]
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 root="$(dirname "$here")"
@@ -67,12 +69,23 @@ run() {
   /usr/bin/python3 -c "import json;d=json.load(open('$out/summary.json'));print(d['wall_time_s'], d['iterations'], d['cells'])"
 }
 
-read -r t1a _ cells < <(run 1 1 2)
-read -r t1b it1 _ < <(run 1 1 $((iters + 2)) perf)
-read -r t2a _ _ < <(run 1 2 2)
-read -r t2b it2 _ < <(run 1 2 $((iters + 2)))
-read -r t3a _ _ < <(run 2 1 2)
-read -r t3b it3 _ < <(run 2 1 $((iters + 2)))
+# Each configuration is timed REPEAT times, interleaved, and the fastest kept: on a shared
+# 2-core machine one descheduled thread slows a whole 2-thread run, so single runs scatter
+# by 10-15%.
+repeat="${REPEAT:-3}"
+declare -A per start slowest
+for rep in $(seq "$repeat"); do
+  for cfg in "1 1" "1 2" "2 1"; do
+    read -r ta _ cells < <(run $cfg 2)
+    read -r tb it _ < <(run $cfg $((iters + 2)))
+    p=$(/usr/bin/python3 -c "print(($tb - $ta) / ($it - 2))")
+    per[$cfg]=$(/usr/bin/python3 -c "print(min(float('${per[$cfg]:-1e30}'), $p))")
+    slowest[$cfg]=$(/usr/bin/python3 -c "print(max(float('${slowest[$cfg]:-0}'), $p))")
+    start[$cfg]=$(/usr/bin/python3 -c "print(min(float('${start[$cfg]:-1e30}'), $ta))")
+  done
+done
+# the profile, from a run of its own (perf slows what it samples)
+run 1 1 $((iters + 2)) perf > /dev/null
 
 # share of the samples in the linear solvers (solve, its DIC/DILU sweeps, dot products,
 # residual norms) and in the LDU matrix-vector product (threaded, called by the solvers)
@@ -91,26 +104,26 @@ for line in sys.stdin:
 print(f"{lin:.0f} {mul:.0f} {amg:.0f}")')
 read -r lin mul amg <<< "$split"
 
-table=$(/usr/bin/python3 - "$iters" "$cells" "$t1a" "$t1b" "$t2a" "$t2b" "$t3a" "$t3b" "$lin" "$mul" "$amg" "$it1" "$it2" "$it3" <<'PY'
+table=$(/usr/bin/python3 - "$iters" "$cells" "${per[1 1]}" "${per[1 2]}" "${per[2 1]}" "${start[1 1]}" "${start[1 2]}" "${start[2 1]}" "$lin" "$mul" "$amg" "$repeat" "${slowest[1 1]}" "${slowest[1 2]}" "${slowest[2 1]}" <<'PY'
 import sys
 iters, cells = int(sys.argv[1]), int(sys.argv[2])
-t1a, t1b, t2a, t2b, t3a, t3b, lin, mul, amg = map(float, sys.argv[3:12])
-it1, it2, it3 = map(int, sys.argv[12:15])
-p1 = (t1b - t1a) / (it1 - 2)
-p2 = (t2b - t2a) / (it2 - 2)
-p3 = (t3b - t3a) / (it3 - 2)
+p1, p2, p3, t1a, t2a, t3a, lin, mul, amg = map(float, sys.argv[3:12])
+repeat = int(sys.argv[12])
+q1, q2, q3 = map(float, sys.argv[13:16])
 print("| | 1 rank, 1 thread | 1 rank, 2 threads | 2 ranks, 1 thread |")
 print("|---|---|---|---|")
 print(f"| time per SIMPLEC iteration (s) | {p1:.3f} | {p2:.3f} | {p3:.3f} |")
-print(f"| speed-up | 1 | {p1/p2:.2f} | {p1/p3:.2f} |")
+print(f"| speed-up (fastest runs) | 1 | {p1/p2:.2f} | {p1/p3:.2f} |")
+print(f"| slowest of the {repeat} runs (s) | {q1:.3f} | {q2:.3f} | {q3:.3f} |")
 print(f"| setup + 2 iterations + output (s) | {t1a:.2f} | {t2a:.2f} | {t3a:.2f} |")
 print()
-print(f"{cells} cells, {iters} timed iterations. perf of the serial run: {amg:.0f}% in hypre "
+print(f"{cells} cells, {iters} timed iterations, the fastest of {repeat} interleaved runs of each "
+      f"configuration. perf of a serial run: {amg:.0f}% in hypre "
       f"(BoomerAMG setup and cycles of the pressure solve), {lin:.0f}% in freerun's own Krylov "
-      f"code (the momentum solves: DILU sweeps, which stay serial within a rank, vector "
-      f"updates and dot products, threaded) and {mul:.0f}% in the LDU matrix-vector product "
-      f"(threaded); the rest is assembly, gradients and fluxes (threaded). With 2 ranks every "
-      f"part is divided, hypre's setup and the DILU sweeps included.")
+      f"code (the momentum solves: DILU sweeps in blocks of 16384 cells, vector updates and dot "
+      f"products, all threaded) and {mul:.0f}% in the LDU matrix-vector product (threaded); the "
+      f"rest is assembly, gradients, fluxes and the pressure-velocity coupling (threaded). "
+      f"With 2 ranks every part is divided, hypre's setup included.")
 PY
 )
 echo "$table"

@@ -48,18 +48,32 @@ void raiseIfAny(const Mesh& m, Label badRow, const std::string& what) {
 namespace {
 
 // Incomplete factorisation on the LDU pattern: reciprocal of the modified diagonal.
-// Symmetric (DIC) and asymmetric (DILU) share the form rD_N -= l_f u_f / rD_O. Processor
-// faces (neighbour a ghost) are not part of it.
+// Symmetric (DIC) and asymmetric (DILU) share the form rD_N -= l_f u_f / rD_O.
+//
+// The factorisation and the two triangular sweeps are cell gathers over Mesh::cellFaces
+// (a cell's faces in increasing face id, the order of the face-loop form), restricted to
+// couplings within fixed blocks of kBlock consecutive cells: the blocks are independent,
+// so they are shared out between threads, and since they do not depend on the number of
+// threads neither does the result. Couplings between blocks (and processor faces, whose
+// neighbour is a ghost) are left out: block Jacobi over incomplete factorisations, which for
+// meshes below kBlock cells is the plain DIC/DILU.
 class Preconditioner {
 public:
+    static constexpr Label kBlock = 16384;
+
     Preconditioner(const LduMatrix& A, const std::string& kind) : A_(A), kind_(kind) {
         const Mesh& m = A.mesh();
         const Label n = m.nCells;
         rD_ = A.diag;
         if (kind == "ic" || kind == "ilu") {
-            for (Label f = 0; f < m.nInternalFaces(); ++f)
-                if (m.neighbour[f] < n)
-                    rD_[m.neighbour[f]] -= A.upper[f] * A.lower[f] / rD_[m.owner[f]];
+            forBlocks(n, [&](Label c, Label first) {
+                double d = rD_[c];
+                forEachCellFace(m, c, [&](Label f, bool owned) {
+                    if (owned || f >= m.nInternalFaces() || m.owner[f] < first) return;
+                    d -= A.upper[f] * A.lower[f] / rD_[m.owner[f]];
+                });
+                rD_[c] = d;
+            });
         }
         Label bad = -1;
         for (Label c = 0; c < n && bad < 0; ++c)
@@ -71,21 +85,56 @@ public:
         const Mesh& m = A_.mesh();
         const Label n = m.nCells;
         if (kind_ == "none") {
-            std::copy(r.begin(), r.begin() + n, w.begin());
+            forOwned(n, [&](Label c) { w[c] = r[c]; });
             return;
         }
-        for (Label c = 0; c < n; ++c) w[c] = rD_[c] * r[c];
-        if (kind_ == "jacobi") return;
-        const Label nf = m.nInternalFaces();
+        if (kind_ == "jacobi") {
+            forOwned(n, [&](Label c) { w[c] = rD_[c] * r[c]; });
+            return;
+        }
+        const Label ni = m.nInternalFaces();
         const Label* own = m.owner.data();
         const Label* nei = m.neighbour.data();
-        for (Label f = 0; f < nf; ++f)
-            if (nei[f] < n) w[nei[f]] -= rD_[nei[f]] * A_.lower[f] * w[own[f]];
-        for (Label f = nf - 1; f >= 0; --f)
-            if (nei[f] < n) w[own[f]] -= rD_[own[f]] * A_.upper[f] * w[nei[f]];
+        // forward: w_c = rD_c r_c - rD_c sum (lower w_owner) over the lower faces of c
+        forBlocks(n, [&](Label c, Label first) {
+            double x = rD_[c] * r[c];
+            forEachCellFace(m, c, [&](Label f, bool owned) {
+                if (!owned && f < ni && own[f] >= first) x -= rD_[c] * A_.lower[f] * w[own[f]];
+            });
+            w[c] = x;
+        });
+        // backward, cells and their upper faces in decreasing order
+        forBlocks(
+            n,
+            [&](Label c, Label last) {
+                double x = w[c];
+                const Label b = m.cellFaceOffsets[c], e = m.cellFaceOffsets[c + 1];
+                for (Label k = e; k-- > b;) {
+                    const Label f = m.cellFaces[k];
+                    if (m.cellFaceSign[k] > 0 && f < ni && nei[f] < last)
+                        x -= rD_[c] * A_.upper[f] * w[nei[f]];
+                }
+                w[c] = x;
+            },
+            true);
     }
 
 private:
+    // fn(c, bound) for every owned cell, block by block (blocks in parallel), in increasing
+    // cell order within a block with bound = the block's first cell, or with `backward` in
+    // decreasing order with bound = one past the block's last cell
+    template <class Fn> static void forBlocks(Label n, Fn&& fn, bool backward = false) {
+        const Label nb = (n + kBlock - 1) / kBlock;
+#pragma omp parallel for schedule(static) if (nb > 1 && n > minParallelLoop())
+        for (Label b = 0; b < nb; ++b) {
+            const Label first = b * kBlock, end = std::min(n, first + kBlock);
+            if (!backward)
+                for (Label c = first; c < end; ++c) fn(c, first);
+            else
+                for (Label c = end; c-- > first;) fn(c, end);
+        }
+    }
+
     const LduMatrix& A_;
     std::string kind_;
     std::vector<double> rD_;

@@ -23,6 +23,13 @@ inline Label& minParallelLoop() {
     return n;
 }
 
+/// fn(i) for i in [0, n), shared out between threads: for loops whose iterations are
+/// independent (each writes only its own entries), so the result is the serial loop's.
+template <class Fn> inline void parallelFor(Label n, Fn&& fn) {
+#pragma omp parallel for schedule(static) if (n > minParallelLoop())
+    for (Label i = 0; i < n; ++i) fn(i);
+}
+
 /// Calls fn(face, owned) for each face of cell c in increasing face order; `owned` is true
 /// where c is the face's owner (its area vector points out of c).
 template <class Fn> inline void forEachCellFace(const Mesh& m, Label c, Fn&& fn) {

@@ -1,5 +1,7 @@
 #include "IncompressibleFlow.hpp"
 
+#include "solver/core/Threading.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -244,27 +246,27 @@ Residuals IncompressibleFlow::outerIteration(bool transient, bool firstStep, dou
     const Vec3 body = s_.pressureGradient / s_.density;
     if (body.squaredNorm() > 0 || !momentumSource.empty()) {
         std::vector<Vec3> src(static_cast<std::size_t>(nc), body);
-        if (!momentumSource.empty())
-            for (Label c = 0; c < nc; ++c) src[c] += momentumSource[c];
+        if (!momentumSource.empty()) parallelFor(nc, [&](Label c) { src[c] += momentumSource[c]; });
         UEqn.addVolumeSource(src);
     }
     if (alphaU < 1.0) UEqn.relax(alphaU, U.cells);
 
     auto gradP = pressureGradient();
     {
-        FvMatrix<Vec3> full = UEqn;
-        for (Label c = 0; c < nc; ++c) full.source[c] -= m.V[c] * gradP[c];
-        // solve each component; in 2D the empty direction is not solved
+        // solve each component with UEqn's own matrix (no copies of the face coefficients):
+        // its diagonal takes the component's boundary part and is restored afterwards; the
+        // source takes -V grad(p). In 2D the empty direction is not solved.
+        const std::vector<double> diag0 = UEqn.A.diag;
         std::vector<double> x(static_cast<std::size_t>(nt)), b(static_cast<std::size_t>(nc));
         double* resPtr[3] = {&res.Ux, &res.Uy, &res.Uz};
         for (int k = 0; k < 3; ++k) {
             if (emptyDir_[k] > 0.5) continue;
-            LduMatrix A = full.A;
-            for (Label c = 0; c < nc; ++c) {
-                A.diag[c] += full.bDiag[c][k];
-                b[c] = full.source[c][k];
-            }
-            for (Label c = 0; c < nt; ++c) x[c] = U.cells[c][k];
+            LduMatrix& A = UEqn.A;
+            parallelFor(nc, [&](Label c) {
+                A.diag[c] = diag0[c] + UEqn.bDiag[c][k];
+                b[c] = UEqn.source[c][k] - m.V[c] * gradP[c][k];
+            });
+            parallelFor(nt, [&](Label c) { x[c] = U.cells[c][k]; });
             SolverStats st;
             try {
                 st = solve(A, x, b, s_.linearU);
@@ -274,8 +276,9 @@ Residuals IncompressibleFlow::outerIteration(bool transient, bool firstStep, dou
             }
             *resPtr[k] = st.initialResidual;
             res.iterationsU = std::max(res.iterationsU, st.iterations);
-            for (Label c = 0; c < nt; ++c) U.cells[c][k] = x[c]; // ghosts: from the solve
+            parallelFor(nt, [&](Label c) { U.cells[c][k] = x[c]; }); // ghosts: from the solve
         }
+        UEqn.A.diag = diag0;
         updateBackflowValues();
         U.correctBoundary(&phi);
     }
@@ -287,18 +290,18 @@ Residuals IncompressibleFlow::outerIteration(bool transient, bool firstStep, dou
     for (int corr = 0; corr < nCorr; ++corr) {
         const std::vector<double> A = UEqn.centralCoeffs();
         std::vector<double> rAU(static_cast<std::size_t>(nt)), rAtU;
-        for (Label c = 0; c < nc; ++c) rAU[c] = m.V[c] / A[c];
+        parallelFor(nc, [&](Label c) { rAU[c] = m.V[c] / A[c]; });
         m.halo.exchange(rAU);
         VectorField HbyA("HbyA", m);
         HbyA.patches = U.patches;
         for (auto& pf : HbyA.patches)
             if (pf.kind == BcKind::inletOutlet) pf.kind = BcKind::zeroGradient;
         const std::vector<Vec3> H = UEqn.H(U.cells);
-        for (Label c = 0; c < nc; ++c) HbyA.cells[c] = H[c] / A[c];
+        parallelFor(nc, [&](Label c) { HbyA.cells[c] = H[c] / A[c]; });
         if (simplec) {
             const auto H1 = UEqn.A.sumOffDiag();
             rAtU.resize(static_cast<std::size_t>(nt));
-            for (Label c = 0; c < nc; ++c) rAtU[c] = m.V[c] / (A[c] + H1[c]);
+            parallelFor(nc, [&](Label c) { rAtU[c] = m.V[c] / (A[c] + H1[c]); });
             m.halo.exchange(rAtU);
         }
         if (emptyDir_.squaredNorm() > 0)
@@ -310,7 +313,7 @@ Residuals IncompressibleFlow::outerIteration(bool transient, bool firstStep, dou
         std::vector<double> phiHbyA = fvc::flux(HbyA);
         if (skewed_) {
             const auto gradHbyA = grad_(HbyA);
-            for (Label f = 0; f < ni; ++f) phiHbyA[f] += skewCorrection(m, gradHbyA, f);
+            parallelFor(ni, [&](Label f) { phiHbyA[f] += skewCorrection(m, gradHbyA, f); });
         }
         // Rhie-Chow consistency: relaxation (Majumdar 1988) and time-step (ddt) corrections,
         // so the converged flux depends on neither the relaxation factor nor the time step.
@@ -326,18 +329,19 @@ Residuals IncompressibleFlow::outerIteration(bool transient, bool firstStep, dou
             return (w * u[m.owner[f]] + (1 - w) * u[m.neighbour[f]]).dot(m.Sf[f]);
         };
         if (alphaU < 1.0) {
-            for (Label f = 0; f < ni; ++f)
+            parallelFor(ni, [&](Label f) {
                 phiHbyA[f] += (1 - alphaU) * (phiPrev[f] - interpolatedFlux(Uprev, f) -
                                               (skewed_ ? skewCorrection(m, gradU, f) : 0.0));
+            });
         }
         if (transient) {
             const double c1 = bdf2 ? 2.0 : 1.0, c2 = bdf2 ? -0.5 : 0.0;
             const std::vector<double> rAUf = simplec ? faceValues(rAU) : rAf;
-            for (Label f = 0; f < ni; ++f) {
+            parallelFor(ni, [&](Label f) {
                 double corr = c1 * (phiOld_[f] - interpolatedFlux(Uold_, f));
                 if (bdf2) corr += c2 * (phiOldOld_[f] - interpolatedFlux(UoldOld_, f));
                 phiHbyA[f] += rAUf[f] / s_.dt * corr;
-            }
+            });
         }
         const std::vector<Vec3> noGrad;
         if (simplec) {
@@ -348,10 +352,10 @@ Residuals IncompressibleFlow::outerIteration(bool transient, bool firstStep, dou
             // cell values take the same shift for the velocity correction.
             const std::vector<Vec3>& gpOld = (s_.nonOrthCorrectors > 0) ? gradP : noGrad;
             std::vector<double> dA(static_cast<std::size_t>(nt));
-            for (Label c = 0; c < nt; ++c) dA[c] = rAtU[c] - rAU[c];
+            parallelFor(nt, [&](Label c) { dA[c] = rAtU[c] - rAU[c]; });
             const auto shift = laplacianFlux(faceValues(dA), p, gpOld);
-            for (Label f = 0; f < nf; ++f) phiHbyA[f] += shift[f];
-            for (Label c = 0; c < nt; ++c) HbyA.cells[c] += dA[c] * gradP[c];
+            parallelFor(nf, [&](Label f) { phiHbyA[f] += shift[f]; });
+            parallelFor(nt, [&](Label c) { HbyA.cells[c] += dA[c] * gradP[c]; });
         }
         const std::vector<double> divPhiHbyA = fvc::div(m, phiHbyA);
 
@@ -362,12 +366,14 @@ Residuals IncompressibleFlow::outerIteration(bool transient, bool firstStep, dou
             // laplacian(rA, p) = div(phiHbyA); negated so the matrix is positive definite
             LduMatrix Ap = pEqn.A;
             std::vector<double> b(static_cast<std::size_t>(nc));
-            for (Label c = 0; c < nc; ++c) {
+            parallelFor(nc, [&](Label c) {
                 Ap.diag[c] = -(Ap.diag[c] + pEqn.bDiag[c]);
                 b[c] = -(pEqn.source[c] + divPhiHbyA[c]);
-            }
-            for (auto& v : Ap.upper) v = -v;
-            for (auto& v : Ap.lower) v = -v;
+            });
+            parallelFor(ni, [&](Label f) {
+                Ap.upper[f] = -Ap.upper[f];
+                Ap.lower[f] = -Ap.lower[f];
+            });
             if (!fixedLevel) {
                 // pin the level at global cell 0 to its initial value (OpenFOAM's
                 // setReference with pRefValue): a fixed value, so the converged level does
@@ -388,7 +394,7 @@ Residuals IncompressibleFlow::outerIteration(bool transient, bool firstStep, dou
             correctPressureBoundary();
             if (nonOrth == s_.nonOrthCorrectors) {
                 const auto flux = laplacianFlux(rAf, p, gp);
-                for (Label f = 0; f < nf; ++f) phi[f] = phiHbyA[f] - flux[f];
+                parallelFor(nf, [&](Label f) { phi[f] = phiHbyA[f] - flux[f]; });
             }
             if (nonOrth < s_.nonOrthCorrectors) gradP = pressureGradient();
         }
@@ -406,11 +412,12 @@ Residuals IncompressibleFlow::outerIteration(bool transient, bool firstStep, dou
         // explicit pressure relaxation (steady; the flux above used the unrelaxed p), then
         // the velocity correction
         if (alphaP < 1.0) {
-            for (Label c = 0; c < nt; ++c) p.cells[c] = pPrev[c] + alphaP * (p.cells[c] - pPrev[c]);
+            parallelFor(nt,
+                        [&](Label c) { p.cells[c] = pPrev[c] + alphaP * (p.cells[c] - pPrev[c]); });
             correctPressureBoundary();
         }
         gradP = pressureGradient();
-        for (Label c = 0; c < nt; ++c) U.cells[c] = HbyA.cells[c] - rA[c] * gradP[c];
+        parallelFor(nt, [&](Label c) { U.cells[c] = HbyA.cells[c] - rA[c] * gradP[c]; });
         if (emptyDir_.squaredNorm() > 0)
             for (auto& u : U.cells) u -= emptyDir_ * emptyDir_.dot(u);
         updateBackflowValues();

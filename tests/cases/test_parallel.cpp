@@ -213,3 +213,30 @@ TEST(Parallel, SigtermOnTwoRanksLeavesACheckpointThatFinishesTheRun) {
     std::printf("after the restart: max |dU| %.2e relative to the uninterrupted run\n", dU);
     EXPECT_LE(dU, 1e-12);
 }
+
+TEST(Parallel, ReadMeshOnTwoRanksMatchesSerial) {
+    // the cylinder exported to an OpenFOAM polyMesh and read back by the polyMesh reader
+    // on every rank: the reader path of a distributed run
+    const auto dir = scratch("parallel/foam");
+    auto r = runFreerun("mesh " + caseDeck("cylinder-re20") +
+                        " --set mesh.cells_around=32 --set mesh.cells_radial=24" +
+                        " --set output.directory=" + (dir / "mesh").string() + " --openfoam " +
+                        (dir / "polyMesh").string());
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    std::string deck = slurp(caseDeck("cylinder-re20"));
+    const auto from = deck.find("mesh:"), to = deck.find("fluid:");
+    deck.replace(from, to - from, "mesh:\n  type: openfoam\n  path: polyMesh\n");
+    writeFile(dir / "case.yaml", deck);
+    const std::string opts = " --threads 1 --set solver.tolerance=1e-10";
+    r = runFreerun("run " + (dir / "case.yaml").string() + opts + outDir(dir / "r1"));
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    r = runFreerun("run " + (dir / "case.yaml").string() + opts + " --np 2" + outDir(dir / "r2"));
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const auto a = readCheckpoint(dir / "r1" / "checkpoint.h5"),
+               b = readCheckpoint(dir / "r2" / "checkpoint.h5");
+    const double dU = maxDiff(a, b, "U_cells");
+    std::printf("polyMesh cylinder on 2 ranks: max |dU| %.2e m/s\n", dU);
+    EXPECT_GT(maxAbs(a, "U_cells"), 0.5);
+    EXPECT_LE(dU, 1e-8);
+    EXPECT_LE(relForceDiff(force(dir / "r1", "cylinder"), force(dir / "r2", "cylinder")), 1e-8);
+}

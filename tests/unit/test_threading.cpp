@@ -5,6 +5,7 @@
 
 #include "mesh/generators/BoxMesh.hpp"
 #include "solver/core/Gradient.hpp"
+#include "solver/core/LinearSolver.hpp"
 #include "solver/core/Operators.hpp"
 #include "solver/core/Threading.hpp"
 #include "solver/flow/IncompressibleFlow.hpp"
@@ -16,6 +17,8 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <string>
+#include <tuple>
 
 using namespace freerun;
 using namespace freerun::core;
@@ -443,4 +446,51 @@ TEST(Threading, GathersEqualSerialFaceLoops) {
                 "fvc::div %.2g\n",
                 dGs, dGu, dLs, dLu, dDiv, dLap, dMul, dSum, dFvcDiv);
     for (double d : {dGs, dGu, dLs, dLu, dDiv, dLap, dMul, dSum, dFvcDiv}) EXPECT_LE(d, kRoundOff);
+}
+
+TEST(Threading, BlockedIncompleteFactorisationsBitIdenticalFor1To3Threads) {
+    // DIC/DILU act in fixed blocks of 16384 cells that threads share out: a mesh of several
+    // blocks (40 x 40 x 24 = 38400 cells, 3 blocks) solved with each; the solutions and the
+    // iteration counts must not depend on the number of threads
+    minParallelLoop() = 64; // thread every loop, the block loops included
+    mesh::BoxSpec spec;
+    spec.cells = {40, 40, 24};
+    spec.perturbation = 0.2;
+    spec.patchTypes = {mesh::PatchType::wall, mesh::PatchType::wall, mesh::PatchType::wall,
+                       mesh::PatchType::wall, mesh::PatchType::wall, mesh::PatchType::wall};
+    const mesh::Mesh m = mesh::makeBox(spec);
+    auto s = makeField<double>(m, sfun);
+    const std::vector<double> gamma(static_cast<std::size_t>(m.nFaces()), 1.0);
+    const auto phi = testFlux(m);
+    s.correctBoundary(&phi);
+    const GradientScheme g(m, GradientMethod::leastSquares);
+    const auto gs = g(s);
+    FvMatrix<double> L = fvm::laplacian(gamma, s, {});
+    FvMatrix<double> C = fvm::div(phi, s, ConvectionScheme::upwind, gs) - L; // asymmetric
+    auto run = [&] {
+        std::vector<double> out;
+        for (auto [solver, pre, M] : {std::tuple{"cg", "ic", &L}, {"bicgstab", "ilu", &C}}) {
+            LduMatrix A = M->A;
+            std::vector<double> b(static_cast<std::size_t>(m.nCells)), x(b.size(), 0.0);
+            for (Label c = 0; c < m.nCells; ++c) {
+                A.diag[c] = (solver == std::string("cg") ? -1.0 : 1.0) * (A.diag[c] + M->bDiag[c]);
+                b[c] = m.V[c] * sfun(m.C[c]);
+            }
+            if (solver == std::string("cg")) {
+                for (auto& v : A.upper) v = -v;
+                for (auto& v : A.lower) v = -v;
+            }
+            SolverSettings st;
+            st.solver = solver;
+            st.preconditioner = pre;
+            st.relativeTolerance = 1e-8;
+            const auto stats = solve(A, x, b, st);
+            EXPECT_TRUE(stats.converged) << solver;
+            out.push_back(stats.iterations);
+            out.insert(out.end(), x.begin(), x.end());
+        }
+        return out;
+    };
+    ASSERT_GT(m.nCells, 2 * 16384);
+    expectBitIdentical(run, "blocked DIC-CG and DILU-BiCGStab");
 }
