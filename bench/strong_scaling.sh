@@ -74,6 +74,23 @@ run() {
 # by 10-15%.
 repeat="${REPEAT:-3}"
 declare -A per start slowest
+# What the machine gives two processes at a time (a shared VM may give less than 2 cores):
+# a CPU-bound loop alone and as two copies at once; capacity = 2 t(alone) / t(two at once).
+capacity() {
+  /usr/bin/python3 - <<'PY'
+import subprocess, sys, time
+loop = "s=0\nfor i in range(20_000_000): s+=i"
+def run(n):
+    t = time.monotonic()
+    ps = [subprocess.Popen([sys.executable, "-c", loop]) for _ in range(n)]
+    for p in ps: p.wait()
+    return time.monotonic() - t
+one = min(run(1) for _ in range(2))
+two = min(run(2) for _ in range(2))
+print(f"{2 * one / two:.2f}")
+PY
+}
+cap0=$(capacity)
 for rep in $(seq "$repeat"); do
   for cfg in "1 1" "1 2" "2 1"; do
     read -r ta _ cells < <(run $cfg 2)
@@ -84,6 +101,7 @@ for rep in $(seq "$repeat"); do
     start[$cfg]=$(/usr/bin/python3 -c "print(min(float('${start[$cfg]:-1e30}'), $ta))")
   done
 done
+cap1=$(capacity)
 # the profile, from a run of its own (perf slows what it samples)
 run 1 1 $((iters + 2)) perf > /dev/null
 
@@ -104,18 +122,23 @@ for line in sys.stdin:
 print(f"{lin:.0f} {mul:.0f} {amg:.0f}")')
 read -r lin mul amg <<< "$split"
 
-table=$(/usr/bin/python3 - "$iters" "$cells" "${per[1 1]}" "${per[1 2]}" "${per[2 1]}" "${start[1 1]}" "${start[1 2]}" "${start[2 1]}" "$lin" "$mul" "$amg" "$repeat" "${slowest[1 1]}" "${slowest[1 2]}" "${slowest[2 1]}" <<'PY'
+table=$(/usr/bin/python3 - "$iters" "$cells" "${per[1 1]}" "${per[1 2]}" "${per[2 1]}" "${start[1 1]}" "${start[1 2]}" "${start[2 1]}" "$lin" "$mul" "$amg" "$repeat" "${slowest[1 1]}" "${slowest[1 2]}" "${slowest[2 1]}" "$cap0" "$cap1" <<'PY'
 import sys
 iters, cells = int(sys.argv[1]), int(sys.argv[2])
 p1, p2, p3, t1a, t2a, t3a, lin, mul, amg = map(float, sys.argv[3:12])
 repeat = int(sys.argv[12])
 q1, q2, q3 = map(float, sys.argv[13:16])
+cap0, cap1 = sys.argv[16:18]
 print("| | 1 rank, 1 thread | 1 rank, 2 threads | 2 ranks, 1 thread |")
 print("|---|---|---|---|")
 print(f"| time per SIMPLEC iteration (s) | {p1:.3f} | {p2:.3f} | {p3:.3f} |")
 print(f"| speed-up (fastest runs) | 1 | {p1/p2:.2f} | {p1/p3:.2f} |")
 print(f"| slowest of the {repeat} runs (s) | {q1:.3f} | {q2:.3f} | {q3:.3f} |")
 print(f"| setup + 2 iterations + output (s) | {t1a:.2f} | {t2a:.2f} | {t3a:.2f} |")
+print()
+print(f"Parallel capacity of the machine during the run: two CPU-bound processes at once ran "
+      f"{cap0}× (before) and {cap1}× (after) as fast as one alone (2 = two full cores; this is "
+      f"a shared virtual machine), which bounds every speed-up above.")
 print()
 print(f"{cells} cells, {iters} timed iterations, the fastest of {repeat} interleaved runs of each "
       f"configuration. perf of a serial run: {amg:.0f}% in hypre "
