@@ -151,7 +151,8 @@ void forwardSignal(int sig) {
 int runUnderMpirun(int np, int argc, char** argv) {
     std::vector<std::string> args{"mpirun"};
     if (geteuid() == 0) args.push_back("--allow-run-as-root");
-    args.insert(args.end(), {"--oversubscribe", "-np", std::to_string(np)});
+    // --quiet: the ranks report their own errors; mpirun's notices would only repeat them
+    args.insert(args.end(), {"--quiet", "--oversubscribe", "-np", std::to_string(np)});
     char self[4096];
     const ssize_t len = readlink("/proc/self/exe", self, sizeof self - 1);
     args.push_back(len > 0 ? std::string(self, static_cast<std::size_t>(len)) : argv[0]);
@@ -269,6 +270,10 @@ int main(int argc, char** argv) {
                 std::cerr.setstate(std::ios::failbit);
             }
         } else if (a.np > 1 && (a.command == "run" || a.command == "check")) {
+            // bad decks and options fail here, before any rank starts
+            if (a.deck.empty())
+                throw UsageError("'" + a.command + "' needs a case deck (CASE.yaml)");
+            (void)io::Deck::load(a.deck, a.overrides);
             return runUnderMpirun(a.np, argc, argv);
         }
         if (a.command.empty() || a.command == "--help" || a.command == "help") {
