@@ -6,6 +6,7 @@
 #include <map>
 #include <numeric>
 #include <string>
+#include <tuple>
 
 namespace freerun::mesh {
 
@@ -194,6 +195,25 @@ Mesh extractPart(const Mesh& whole, const std::vector<int>& part, const Communic
     for (auto& cp : m.cyclics)
         for (Label& p : cp.shadowPoints) p = pointLoc[p];
 
+    // processor faces per neighbour rank, by global id, for Halo::unifyFaceFlux
+    {
+        std::map<int, std::vector<std::pair<Label, Label>>> send, recv; // (global, local)
+        for (Label f = 0; f < m.nInternalFaces(); ++f) {
+            if (m.neighbour[f] < m.nCells) continue;
+            const int r = part[m.globalCell[m.neighbour[f]]];
+            (m.faceFlipped[f] ? recv : send)[r].push_back({static_cast<Label>(m.globalFace[f]), f});
+        }
+        for (int r : m.halo.neighbours) {
+            for (auto [lists, faces, offsets] :
+                 {std::tuple{&send, &m.halo.faceSend, &m.halo.faceSendOffsets},
+                  std::tuple{&recv, &m.halo.faceRecv, &m.halo.faceRecvOffsets}}) {
+                auto& l = (*lists)[r];
+                std::sort(l.begin(), l.end());
+                for (const auto& gf : l) faces->push_back(gf.second);
+                offsets->push_back(static_cast<Label>(faces->size()));
+            }
+        }
+    }
     m.computeGeometry();
     return m;
 }

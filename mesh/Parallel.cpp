@@ -87,4 +87,24 @@ void Halo::exchangeBytes(char* data, std::size_t bytes) const {
     MPI_Waitall(static_cast<int>(requests_.size()), requests_.data(), MPI_STATUSES_IGNORE);
 }
 
+void Halo::unifyFaceFlux(std::vector<double>& phi) const {
+    const std::size_t nn = neighbours.size();
+    if (nn == 0) return;
+    requests_.resize(2 * nn);
+    faceSendBuffer_.resize(faceSend.size());
+    faceRecvBuffer_.resize(faceRecv.size());
+    constexpr int tag = 7302;
+    for (std::size_t i = 0; i < nn; ++i)
+        MPI_Irecv(faceRecvBuffer_.data() + faceRecvOffsets[i],
+                  faceRecvOffsets[i + 1] - faceRecvOffsets[i], MPI_DOUBLE, neighbours[i], tag, comm,
+                  &requests_[i]);
+    for (std::size_t k = 0; k < faceSend.size(); ++k) faceSendBuffer_[k] = phi[faceSend[k]];
+    for (std::size_t i = 0; i < nn; ++i)
+        MPI_Isend(faceSendBuffer_.data() + faceSendOffsets[i],
+                  faceSendOffsets[i + 1] - faceSendOffsets[i], MPI_DOUBLE, neighbours[i], tag, comm,
+                  &requests_[nn + i]);
+    MPI_Waitall(static_cast<int>(requests_.size()), requests_.data(), MPI_STATUSES_IGNORE);
+    for (std::size_t k = 0; k < faceRecv.size(); ++k) phi[faceRecv[k]] = -faceRecvBuffer_[k];
+}
+
 } // namespace freerun::mesh

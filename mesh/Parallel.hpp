@@ -57,6 +57,12 @@ public:
     Label firstGhost = 0;              ///< = Mesh::nCells
     MPI_Comm comm = MPI_COMM_SELF;
 
+    // Processor faces shared with each neighbour, by increasing global face id: those this
+    // rank stores in the global orientation (it owns the global owner cell) are sent, the
+    // reversed ones received. Both sides list a pair's faces in the same order.
+    std::vector<Label> faceSendOffsets{0}, faceSend; ///< per neighbour into faceSend
+    std::vector<Label> faceRecvOffsets{0}, faceRecv; ///< per neighbour into faceRecv
+
     bool empty() const { return neighbours.empty(); }
 
     /// Overwrites the ghost entries [firstGhost, firstGhost + nGhost) of `cells` with the
@@ -68,9 +74,16 @@ public:
         exchangeBytes(reinterpret_cast<char*>(cells.data()), sizeof(T));
     }
 
+    /// Makes a face flux (one value per local face, signed with the face's local
+    /// orientation) single-valued: the reversed side of every processor face takes minus
+    /// the value of the side that stores the global orientation, so what leaves one rank
+    /// enters the other exactly.
+    void unifyFaceFlux(std::vector<double>& phi) const;
+
 private:
     void exchangeBytes(char* data, std::size_t bytes) const;
     mutable std::vector<char> sendBuffer_;
+    mutable std::vector<double> faceSendBuffer_, faceRecvBuffer_;
     mutable std::vector<MPI_Request> requests_;
 };
 

@@ -81,6 +81,7 @@ void IncompressibleFlow::initialise() {
     U.correctBoundary(&phi);
     correctPressureBoundary();
     phi = fvc::flux(U);
+    mesh_.halo.unifyFaceFlux(phi);
     Uold_ = UoldOld_ = U.cells;
     phiOld_ = phiOldOld_ = phi;
 }
@@ -395,6 +396,7 @@ Residuals IncompressibleFlow::outerIteration(bool transient, bool firstStep, dou
             if (nonOrth == s_.nonOrthCorrectors) {
                 const auto flux = laplacianFlux(rAf, p, gp);
                 parallelFor(nf, [&](Label f) { phi[f] = phiHbyA[f] - flux[f]; });
+                m.halo.unifyFaceFlux(phi); // conservative across ranks, to the last bit
             }
             if (nonOrth < s_.nonOrthCorrectors) gradP = pressureGradient();
         }

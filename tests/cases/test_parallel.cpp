@@ -128,9 +128,8 @@ TEST(Parallel, PeriodicTransientOnThreeRanks) {
 
 TEST(Parallel, RestartOnTwoRanksContinuesExactly) {
     // 5 + 5 steps on 2 ranks against 10 uninterrupted steps on 2 ranks (issue: 1e-12
-    // relative). Not bit-identical: each rank computes the flux of a processor face from
-    // its own side (round-off apart), while the checkpoint keeps one value per face and
-    // the far side reads it negated.
+    // relative): bit-identical, because the face fluxes are single-valued across ranks
+    // (Halo::unifyFaceFlux), as the checkpoint keeps them.
     const std::string deck =
         caseDeck("taylor-green") + " --np 2 --threads 1 --set mesh.cells=[16,16,1]";
     const auto full = scratch("parallel/restart-full"), part = scratch("parallel/restart-part");
@@ -152,8 +151,8 @@ TEST(Parallel, RestartOnTwoRanksContinuesExactly) {
         n += arr.values.size();
     }
     std::printf("2-rank restart: %zu values, max relative difference %.2e\n", n, worst);
-    EXPECT_LE(worst, 1e-12);
-    EXPECT_GT(worst, 0.0) << "not expected to be exact (see below); if it is, say so";
+    EXPECT_EQ(worst, 0.0); // the issue asks for 1e-12; it is exact
+    EXPECT_EQ(slurp(full / "residuals.csv"), slurp(part / "residuals.csv"));
 }
 
 TEST(Parallel, TwoRankCheckpointContinuesOnOneRank) {
@@ -211,7 +210,7 @@ TEST(Parallel, SigtermOnTwoRanksLeavesACheckpointThatFinishesTheRun) {
     EXPECT_EQ(b.step, 200);
     const double dU = maxDiff(a, b, "U_cells") / maxAbs(a, "U_cells");
     std::printf("after the restart: max |dU| %.2e relative to the uninterrupted run\n", dU);
-    EXPECT_LE(dU, 1e-12);
+    EXPECT_EQ(dU, 0.0);
 }
 
 TEST(Parallel, ReadMeshOnTwoRanksMatchesSerial) {

@@ -110,3 +110,20 @@ TEST(Decompose, TooManyRanksIsAClearError) {
     s.cells = {2, 1, 1};
     EXPECT_THROW(partitionCells(makeBox(s), 3), MeshError);
 }
+
+TEST(Decompose, FaceFluxIsMadeSingleValuedAcrossRanks) {
+    // the reversed side of each processor face takes minus the stored side's value
+    const Communicator world(MPI_COMM_WORLD);
+    const Mesh whole = periodicBox();
+    const Mesh m = extractPart(whole, slabs(whole), world);
+    auto value = [](std::int64_t g) { return 0.5 + static_cast<double>(g % 97); };
+    std::vector<double> phi(static_cast<std::size_t>(m.nFaces()));
+    for (Label f = 0; f < m.nFaces(); ++f) phi[f] = m.faceFlipped[f] ? 1e9 : value(m.globalFace[f]);
+    m.halo.unifyFaceFlux(phi);
+    int flipped = 0;
+    for (Label f = 0; f < m.nFaces(); ++f) {
+        EXPECT_EQ(phi[f], (m.faceFlipped[f] ? -1.0 : 1.0) * value(m.globalFace[f])) << f;
+        flipped += m.faceFlipped[f];
+    }
+    EXPECT_GT(world.sum(std::int64_t{flipped}), 0);
+}
