@@ -224,24 +224,15 @@ Mesh distribute(Mesh whole, const Communicator& comm) {
         return whole;
     }
     std::vector<int> part;
-    int ok = 1;
     std::string error;
     if (comm.master()) {
         try {
             part = partitionCells(whole, comm.size());
         } catch (const MeshError& e) {
-            ok = 0;
             error = e.what();
         }
     }
-    MPI_Bcast(&ok, 1, MPI_INT, 0, comm.comm());
-    if (!ok) {
-        int len = static_cast<int>(error.size());
-        MPI_Bcast(&len, 1, MPI_INT, 0, comm.comm());
-        error.resize(static_cast<std::size_t>(len));
-        MPI_Bcast(error.data(), len, MPI_CHAR, 0, comm.comm());
-        throw MeshError(error);
-    }
+    if (const auto first = comm.firstError(error); first.rank >= 0) throw MeshError(first.message);
     part.resize(static_cast<std::size_t>(whole.nCells));
     MPI_Bcast(part.data(), whole.nCells, MPI_INT, 0, comm.comm());
     return extractPart(whole, part, comm);

@@ -64,6 +64,19 @@ bool Communicator::any(bool v) const {
     return out != 0;
 }
 
+Communicator::RankError Communicator::firstError(const std::string& mine) const {
+    if (size_ == 1) return {mine.empty() ? -1 : 0, mine};
+    int me = mine.empty() ? size_ : rank_, first = size_;
+    MPI_Allreduce(&me, &first, 1, MPI_INT, MPI_MIN, comm_);
+    if (first == size_) return {};
+    std::string message = mine;
+    int length = static_cast<int>(message.size());
+    MPI_Bcast(&length, 1, MPI_INT, first, comm_);
+    message.resize(static_cast<std::size_t>(length));
+    MPI_Bcast(message.data(), length, MPI_CHAR, first, comm_);
+    return {first, message};
+}
+
 // Receives are posted first straight into the ghost slots (contiguous per neighbour), then
 // the sends from one packed buffer; both complete in one MPI_Waitall.
 void Halo::exchangeBytes(char* data, std::size_t bytes) const {

@@ -11,6 +11,7 @@
 #include <mpi.h>
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace freerun::mesh {
@@ -38,6 +39,15 @@ public:
     /// Element-wise sum over ranks, in place.
     void sum(double* v, int n) const;
     bool any(bool v) const;
+
+    /// An error that may have happened on some ranks only.
+    struct RankError {
+        int rank = -1;       ///< the lowest rank that brought one, -1 if none did
+        std::string message; ///< its message, on every rank
+    };
+    /// Collective: each rank brings its own error message (empty: none); every rank gets
+    /// the lowest failing rank's, so all can throw the same error and none is left waiting.
+    RankError firstError(const std::string& mine) const;
 
 private:
     MPI_Comm comm_ = MPI_COMM_SELF;

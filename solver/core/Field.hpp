@@ -56,6 +56,13 @@ public:
         return boundary[static_cast<std::size_t>(f - mesh_->nInternalFaces())];
     }
 
+    /// The condition kind of boundary face f.
+    BcKind kindAt(Label f) const {
+        return patches[static_cast<std::size_t>(
+                           mesh_->boundaryFacePatch[f - mesh_->nInternalFaces()])]
+            .kind;
+    }
+
     /// Sets a patch's condition and (for fixedValue/inletOutlet) its uniform value.
     void setPatch(std::size_t p, BcKind kind, const T& value = zero<T>()) {
         patches[p].kind = kind;

@@ -223,13 +223,10 @@ FvMatrix<T> div(const std::vector<double>& phi, const VolField<T>& x, Convection
             if (f < ni) {
                 diag += owned ? std::max(F, 0.0) : std::max(-F, 0.0);
                 if (upwind) return;
-                if (owned)
-                    src -= corr[f];
-                else
-                    src += corr[f];
+                src += owned ? T(-corr[f]) : corr[f];
                 return;
             }
-            const auto kind = x.patches[static_cast<std::size_t>(m.boundaryFacePatch[f - ni])].kind;
+            const auto kind = x.kindAt(f);
             if (kind == BcKind::empty) return;
             const bool implicitOut =
                 F > 0 && (kind == BcKind::zeroGradient || kind == BcKind::inletOutlet);
@@ -277,13 +274,10 @@ FvMatrix<T> laplacian(const std::vector<double>& gammaFace, const VolField<T>& x
             if (f < ni) {
                 diag -= A.upper[f]; // the coefficient a of the face loop
                 if (!correct) return;
-                if (owned)
-                    src -= corr[f];
-                else
-                    src += corr[f];
+                src += owned ? T(-corr[f]) : corr[f];
                 return;
             }
-            const auto kind = x.patches[static_cast<std::size_t>(m.boundaryFacePatch[f - ni])].kind;
+            const auto kind = x.kindAt(f);
             if (kind == BcKind::empty || kind == BcKind::zeroGradient ||
                 kind == BcKind::inletOutlet)
                 return; // zero normal gradient (inletOutlet: inflow faces are lagged in value only)
@@ -349,7 +343,7 @@ std::vector<double> laplacianFlux(const std::vector<double>& gammaFace, const Sc
             flux[f] = v;
             continue;
         }
-        const auto kind = x.patches[static_cast<std::size_t>(m.boundaryFacePatch[f - ni])].kind;
+        const auto kind = x.kindAt(f);
         if (kind != BcKind::fixedValue) {
             flux[f] = 0.0;
             continue;

@@ -200,19 +200,8 @@ bool parseIndex(const std::string& s, CheckpointIndex& i) {
 /// Every rank learns whether any rank failed (`error` non-empty); then all throw the
 /// message of the lowest failing rank. Collective; a serial run just throws its own.
 void agree(const mesh::Communicator& comm, const std::string& error) {
-    if (!comm.parallel()) {
-        if (!error.empty()) throw CheckpointError(error);
-        return;
-    }
-    int mine = error.empty() ? comm.size() : comm.rank(), first = 0;
-    MPI_Allreduce(&mine, &first, 1, MPI_INT, MPI_MIN, comm.comm());
-    if (first == comm.size()) return;
-    std::string message = error;
-    int length = static_cast<int>(message.size());
-    MPI_Bcast(&length, 1, MPI_INT, first, comm.comm());
-    message.resize(static_cast<std::size_t>(length));
-    MPI_Bcast(message.data(), length, MPI_CHAR, first, comm.comm());
-    throw CheckpointError(message);
+    const auto first = comm.firstError(error);
+    if (first.rank >= 0) throw CheckpointError(first.message);
 }
 
 /// Runs `f` and returns its error message (empty if none), for agree().
@@ -340,44 +329,30 @@ std::string globalNumberingProblem(const mesh::Mesh& m) {
     return {};
 }
 
-/// The rows rank `m` writes: its owned cells, the faces it counts, its boundary faces
-/// (global arrays: rank 0 writes them all).
-RowMap writeRows(CheckpointIndex i, const mesh::Mesh& m, hsize_t rows, hsize_t fileRows) {
+/// The file rows of rank `m`'s local rows. Writing: its owned cells, the faces it counts
+/// (stored in the global orientation) and its boundary faces; global data from rank 0 only.
+/// Reading: all its local cells (ghosts included) and faces, signed faces negated where the
+/// part stores them reversed; global data whole.
+RowMap localRows(CheckpointIndex i, const mesh::Mesh& m, hsize_t rows, hsize_t fileRows,
+                 bool reading) {
     std::vector<RowEntry> e;
     switch (i) {
     case CheckpointIndex::global:
+        if (reading) return identityRows(fileRows);
         if (!m.comm.master()) return makeRowMap({}, fileRows);
         return identityRows(rows);
     case CheckpointIndex::cell:
-        for (Label c = 0; c < m.nCells; ++c) e.push_back({m.globalCell[c], c, 0});
-        break;
-    case CheckpointIndex::face:
-    case CheckpointIndex::signedFace:
-        for (Label f = 0; f < m.nFaces(); ++f)
-            if (m.countsFace(f)) e.push_back({m.globalFace[f], f, 0});
-        break;
-    case CheckpointIndex::boundaryFace:
-        for (Label b = 0; b < boundaryFaces(m); ++b)
-            e.push_back({m.globalFace[m.nInternalFaces() + b] - m.nGlobalInternalFaces, b, 0});
-        break;
-    }
-    return makeRowMap(std::move(e), fileRows);
-}
-
-/// The rows rank `m` reads: all its local cells (ghosts included), faces and boundary faces.
-RowMap readRows(CheckpointIndex i, const mesh::Mesh& m, hsize_t fileRows) {
-    std::vector<RowEntry> e;
-    switch (i) {
-    case CheckpointIndex::global:
-        return identityRows(fileRows);
-    case CheckpointIndex::cell:
-        for (Label c = 0; c < m.nCellsWithGhosts(); ++c) e.push_back({m.globalCell[c], c, 0});
+        for (Label c = 0; c < (reading ? m.nCellsWithGhosts() : m.nCells); ++c)
+            e.push_back({m.globalCell[c], c, 0});
         break;
     case CheckpointIndex::face:
     case CheckpointIndex::signedFace: {
         const bool sign = i == CheckpointIndex::signedFace;
         for (Label f = 0; f < m.nFaces(); ++f)
-            e.push_back({m.globalFace[f], f, std::uint8_t(sign && flipped(m, f))});
+            if (reading)
+                e.push_back({m.globalFace[f], f, std::uint8_t(sign && flipped(m, f))});
+            else if (m.countsFace(f))
+                e.push_back({m.globalFace[f], f, 0});
         break;
     }
     case CheckpointIndex::boundaryFace:
@@ -499,13 +474,14 @@ std::vector<Plan> planWrite(const Path& path, const CheckpointData& d, const mes
             if (!m) {
                 p.rows = identityRows(a.rows());
             } else if (a.index == CheckpointIndex::global) {
-                p.rows = writeRows(a.index, *m, a.rows(), a.rows());
+                p.rows = localRows(a.index, *m, a.rows(), a.rows(), false);
             } else {
                 const auto fileRows = static_cast<hsize_t>(any ? globalRows(a.index, *m) : 0);
                 if (any && a.values.empty() && localRows(a.index, *m) > 0)
                     fail(path, "dataset '" + name + "' is empty on rank " +
                                    std::to_string(comm.rank()) + " but not on all ranks");
-                p.rows = any ? writeRows(a.index, *m, a.rows(), fileRows) : makeRowMap({}, 0);
+                p.rows =
+                    any ? localRows(a.index, *m, a.rows(), fileRows, false) : makeRowMap({}, 0);
             }
             plans.push_back(std::move(p));
         }
@@ -683,7 +659,7 @@ void readContents(hid_t file, const Path& path, const mesh::Mesh* m, const Check
             if (dims[0] != 0 && dims[0] != static_cast<hsize_t>(expected))
                 fail(path, where + " has " + std::to_string(dims[0]) + " rows, expected one per " +
                                rowName(a.index) + " of the mesh: " + std::to_string(expected));
-            rows = dims[0] == 0 ? makeRowMap({}, 0) : readRows(a.index, *m, dims[0]);
+            rows = dims[0] == 0 ? makeRowMap({}, 0) : localRows(a.index, *m, 0, dims[0], true);
             rowsHere = dims[0] == 0                       ? 0
                        : a.index == CheckpointIndex::cell ? m->nCellsWithGhosts()
                                                           : localRows(a.index, *m);

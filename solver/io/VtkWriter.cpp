@@ -605,19 +605,10 @@ template <class F> std::string attempt(F&& f) {
 /// Collective: each rank brings its own error (empty: none). If any rank failed, every rank
 /// throws the message of the lowest failing one.
 void throwIfAnyFailed(const mesh::Communicator& comm, const std::string& error) {
-    if (!comm.parallel()) {
-        if (!error.empty()) throw std::runtime_error(error);
-        return;
-    }
-    int mine = error.empty() ? comm.size() : comm.rank(), first = comm.size();
-    MPI_Allreduce(&mine, &first, 1, MPI_INT, MPI_MIN, comm.comm());
-    if (first == comm.size()) return;
-    std::string message = error;
-    int length = static_cast<int>(message.size());
-    MPI_Bcast(&length, 1, MPI_INT, first, comm.comm());
-    message.resize(static_cast<std::size_t>(length));
-    MPI_Bcast(message.data(), length, MPI_CHAR, first, comm.comm());
-    throw std::runtime_error(message + " (rank " + std::to_string(first) + " of " +
+    const auto first = comm.firstError(error);
+    if (first.rank < 0) return;
+    if (!comm.parallel()) throw std::runtime_error(first.message);
+    throw std::runtime_error(first.message + " (rank " + std::to_string(first.rank) + " of " +
                              std::to_string(comm.size()) + ")");
 }
 
