@@ -53,55 +53,17 @@ load0="$(cut -d' ' -f1 /proc/loadavg)"  # the timings mean little on a loaded ma
 echo "bench: load average $load0 at the start"
 echo "bench: ${n}^3 = $((n * n * n)) cells, serial and $np ranks, freerun $exe, work files in $work"
 
-# --- the freerun decks: the box (to export the mesh) and the run on the exported polyMesh
-deck_body() {
-  cat <<YAML
-fluid:
-  density: 1
-  kinematic_viscosity: 0.01
-  gravity: [0, 0, 0]
-solver:
-  algorithm: simplec
-  max_iterations: ${max_iters}
-  tolerance: 1e-5
-  relaxation: {U: 0.9, p: 1}
-  non_orthogonal_correctors: 0
-  linear:
-    U: {solver: bicgstab, preconditioner: ilu, tolerance: 1e-12, relative_tolerance: 0.01}
-    p: {solver: cg, preconditioner: amg, tolerance: 1e-12, relative_tolerance: 0.01, amg_reuse: ${amg_reuse}}
-schemes:
-  convection: linear_upwind
-  gradient: least_squares
-boundary:
-  lid: {type: wall, velocity: [1, 0, 0]}
-  walls: {type: wall}
-YAML
-}
-cat > "$work/mesh.yaml" <<YAML
-# 3D lid-driven cavity, Re = 100, ${n}^3 cells (written by bench/cavity3d_vs_openfoam.sh)
-case: cavity3d-${n}
-mesh:
-  type: box
-  min: [0, 0, 0]
-  max: [1, 1, 1]
-  cells: [${n}, ${n}, ${n}]
-  patches:
-    xmin: {name: walls, type: wall}
-    xmax: {name: walls, type: wall}
-    ymin: {name: walls, type: wall}
-    ymax: {name: lid, type: wall}
-    zmin: {name: walls, type: wall}
-    zmax: {name: walls, type: wall}
-$(deck_body)
-YAML
-cat > "$work/case.yaml" <<YAML
-# the same cavity on the polyMesh exported from mesh.yaml (bench/cavity3d_vs_openfoam.sh)
-case: cavity3d-${n}
-mesh:
-  type: openfoam
-  path: of
-$(deck_body)
-YAML
+# --- the freerun decks (bench/cavity3d.yaml): the box, to export the mesh, and the same
+# case on the exported polyMesh
+sed -e "s/cells: \[60, 60, 60\]/cells: [${n}, ${n}, ${n}]/" \
+    -e "s/max_iterations: 5000/max_iterations: ${max_iters}/" \
+    -e "s/amg_reuse: 10/amg_reuse: ${amg_reuse}/" "$here/cavity3d.yaml" > "$work/mesh.yaml"
+/usr/bin/python3 - "$work/mesh.yaml" "$work/case.yaml" <<'PY'
+import re, sys
+text = open(sys.argv[1]).read()
+text = re.sub(r"^mesh:\n(  .*\n)+", "mesh:\n  type: openfoam\n  path: of\n", text, flags=re.M)
+open(sys.argv[2], "w").write(text)
+PY
 "$exe" mesh "$work/mesh.yaml" --openfoam "$work/of" --set output.directory="$work/mesh" > "$work/log.mesh" 2>&1
 
 # --- the OpenFOAM case on that polyMesh

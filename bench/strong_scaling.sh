@@ -15,45 +15,14 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 root="$(dirname "$here")"
 build="${1:-$root/build}"
 iters="${2:-30}"
-n=60
+n="${N:-60}"
 work="$(mktemp -d /tmp/freerun-bench-scaling.XXXX)"
 exe="$build/freerun"
 [ -x "$exe" ] || { echo "bench: $exe missing (build first)"; exit 2; }
 
-cat > "$work/case.yaml" <<YAML
-# 3D lid-driven cavity, Re = 100, ${n}^3 cells (written by bench/strong_scaling.sh)
-case: cavity3d-${n}
-mesh:
-  type: box
-  min: [0, 0, 0]
-  max: [1, 1, 1]
-  cells: [${n}, ${n}, ${n}]
-  patches:
-    xmin: {name: walls, type: wall}
-    xmax: {name: walls, type: wall}
-    ymin: {name: walls, type: wall}
-    ymax: {name: lid, type: wall}
-    zmin: {name: walls, type: wall}
-    zmax: {name: walls, type: wall}
-fluid:
-  density: 1
-  kinematic_viscosity: 0.01
-  gravity: [0, 0, 0]
-solver:
-  algorithm: simplec
-  max_iterations: 2
-  tolerance: 1e-14
-  relaxation: {U: 0.9, p: 1}
-  non_orthogonal_correctors: 0
-  linear:
-    p: {amg_reuse: ${AMG_REUSE:-10}}
-schemes:
-  convection: linear_upwind
-  gradient: least_squares
-boundary:
-  lid: {type: wall, velocity: [1, 0, 0]}
-  walls: {type: wall}
-YAML
+# the 3D cavity of bench/cavity3d.yaml at n^3 cells, run for a fixed number of iterations
+sed -e "s/cells: \[60, 60, 60\]/cells: [${n}, ${n}, ${n}]/" -e "s/tolerance: 1e-5/tolerance: 1e-14/" \
+    -e "s/amg_reuse: 10/amg_reuse: ${AMG_REUSE:-10}/" "$here/cavity3d.yaml" > "$work/case.yaml"
 
 # run RANKS THREADS ITERATIONS [perf] -> prints wall seconds, iterations and cells from
 # summary.json
