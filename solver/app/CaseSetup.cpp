@@ -202,6 +202,30 @@ double largestBoundarySpeed(const CaseSetup& c) {
     return u;
 }
 
+// The largest speed the deck sets: boundary speeds, the initial field and, for a driving
+// pressure gradient G, the larger of sqrt(f L) (inviscid acceleration over the domain's
+// extent L) and f L^2 / (8 nu) (the centreline of a laminar channel as wide as the domain),
+// f = |G| / rho. No physical flow of the deck exceeds this by an order of magnitude.
+double speedScale(const DeckNode& root, const CaseSetup& c) {
+    double u = largestBoundarySpeed(c);
+    const DeckNode init = root["initial"];
+    u = std::max(u, init["U"].vec3().norm());
+    if (init["field"].string() != "none") u = std::max(u, init["amplitude"].number());
+    const double f = c.flow.pressureGradient.norm() / c.flow.density;
+    if (f > 0) {
+        const auto& m = *c.mesh;
+        mesh::Vec3 lo = mesh::Vec3::Constant(1e300), hi = mesh::Vec3::Constant(-1e300);
+        for (const auto& x : m.points) {
+            lo = lo.cwiseMin(x);
+            hi = hi.cwiseMax(x);
+        }
+        double L = 0;
+        for (int k = 0; k < 3; ++k) L = std::max(L, m.comm.max(hi[k]) - m.comm.min(lo[k]));
+        u = std::max({u, std::sqrt(f * L), f * L * L / (8 * c.flow.nu)});
+    }
+    return u;
+}
+
 void setupTurbulence(const DeckNode& root, CaseSetup& c) {
     auto& t = c.turbulence;
     const DeckNode tn = root["turbulence"];
@@ -223,7 +247,6 @@ void setupTurbulence(const DeckNode& root, CaseSetup& c) {
     t.linear = linearSettings(sol["linear"]["turbulence"]);
     t.convection = core::convectionSchemeFromString(root["schemes"]["turbulence"].string());
     t.gradient = c.flow.gradient;
-    t.timeScheme = c.flow.timeScheme;
     c.turbulenceRoles.assign(c.mesh->patches.size(), turbulence::PatchRole::empty);
     for (const auto& [p, spec] : c.boundaries) c.turbulenceRoles[p] = turbulenceRole(spec.type);
     const DeckNode out = root["output"];
@@ -313,11 +336,14 @@ CaseSetup setupCase(const io::Deck& deck, const mesh::Communicator& comm) {
             throw sol["algorithm"].error("algorithm pimple without a `time` section",
                                          "time.step and time.end (s) for a transient run");
         const DeckNode t = root["time"];
-        f.dt = t["step"].number();
-        c.endTime = t["end"].number();
-        c.writeInterval = t.has("write_interval") ? t["write_interval"].number() : c.endTime;
-        if (f.dt > c.endTime)
-            throw t["step"].error(std::to_string(f.dt), "a time step no larger than time.end");
+        auto& tc = c.time;
+        tc.step = t["step"].number();
+        tc.endTime = t["end"].number();
+        tc.writeInterval = t.has("write_interval") ? t["write_interval"].number() : tc.endTime;
+        if (t.has("max_courant")) tc.maxCourant = t["max_courant"].number();
+        if (t.has("max_step")) tc.maxStep = t["max_step"].number();
+        tc.maxGrowth = t["max_step_growth"].number();
+        f.outerTolerance = sol["outer_tolerance"].number();
     }
     c.writeEvery = root["output"]["write_interval"].integer();
     c.checkpointInterval = root["output"]["checkpoint_interval"].integer();
@@ -393,6 +419,7 @@ CaseSetup setupCase(const io::Deck& deck, const mesh::Communicator& comm) {
             if (spec.type == "wall") c.surfacePatches.push_back(static_cast<int>(p));
     std::sort(c.surfacePatches.begin(), c.surfacePatches.end());
     setupTurbulence(root, c);
+    c.speedScale = speedScale(root, c);
     if (out.has("lines")) {
         const DeckNode lines = out["lines"];
         for (std::size_t i = 0; i < lines.size(); ++i) {

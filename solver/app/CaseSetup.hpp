@@ -8,6 +8,7 @@
 #include "solver/flow/BoundaryConditions.hpp"
 #include "solver/flow/Forces.hpp"
 #include "solver/flow/IncompressibleFlow.hpp"
+#include "solver/flow/TimeControl.hpp"
 #include "solver/io/Checkpoint.hpp"
 #include "solver/io/Deck.hpp"
 #include "solver/turbulence/TurbulenceModel.hpp"
@@ -34,9 +35,9 @@ struct CaseSetup {
     bool transient = false;
     int maxIterations = 1000;
     double tolerance = 1e-6;
-    double endTime = 0, writeInterval = 0; ///< transient, s
-    int writeEvery = 0;                    ///< steady: iterations between field writes
-    int checkpointInterval = 0; ///< iterations or steps between checkpoints (0 = at the end)
+    flow::TimeControlSettings time; ///< transient: step, end, writes, adaptive step
+    int writeEvery = 0;             ///< steady: iterations between field writes
+    int checkpointInterval = 0;     ///< iterations or steps between checkpoints (0 = at the end)
     std::vector<flow::ForceGroup> forces;
     std::vector<int> surfacePatches;
     std::vector<LineProbe> lines;
@@ -45,6 +46,9 @@ struct CaseSetup {
     turbulence::TurbulenceSettings turbulence;
     std::vector<turbulence::PatchRole> turbulenceRoles;
     double referenceSpeed = 1; ///< m/s, of Cf on surfaces
+    /// The largest speed the deck sets, m/s: boundary velocities, the initial field, and
+    /// what a pressure-gradient source can drive (unphysical growth: Runner.cpp).
+    double speedScale = 0;
     /// schemes.gradient and schemes.convection_gradient with `auto` resolved, and whether the
     /// mesh has curved wall layers (core::leastSquaresExtrapolates), which `auto` resolves by.
     std::string gradient, convectionGradient;

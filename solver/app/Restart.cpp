@@ -29,6 +29,7 @@ const std::map<std::string, CheckpointIndex>& layout() {
             {"p_patch_values", CheckpointIndex::boundaryFace},
             {"nut_cells", CheckpointIndex::cell},
             {"nut_boundary", CheckpointIndex::boundaryFace},
+            {"last_step", CheckpointIndex::global},
         };
         // the turbulence models' fields
         for (const char* f : {"nuTilda", "k", "omega"}) {
@@ -118,6 +119,8 @@ io::CheckpointData makeCheckpoint(const flow::IncompressibleFlow& fl,
     d.arrays["phi_old"] = scalars("phi_old", st.phiOld);
     d.arrays["phi_old_old"] = scalars("phi_old_old", st.phiOldOld);
     d.arrays["grad_p"] = vectors("grad_p", st.gradP);
+    // the size of the last step: the next step's BDF2 coefficients and adaptive size
+    if (c.transient) d.arrays["last_step"] = scalars("last_step", {st.lastStep});
     if (tm) {
         const auto fields = tm->fields();
         const auto old = tm->oldFields();
@@ -190,6 +193,11 @@ flow::FlowState flowState(const io::CheckpointData& d) {
         st.gradP = vectorsOf(d, "grad_p", cells("grad_p"));
     st.time = d.time;
     st.steps = static_cast<int>(d.step);
+    // absent from checkpoints written before adaptive steps: -1, the deck's step then
+    const auto last = d.arrays.find("last_step");
+    st.lastStep = last != d.arrays.end() && last->second.values.size() == 1
+                      ? last->second.values[0]
+                      : (st.steps > 0 ? -1.0 : 0.0);
     return st;
 }
 

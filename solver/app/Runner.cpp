@@ -3,6 +3,7 @@
 #include "Restart.hpp"
 
 #include "solver/core/Sampling.hpp"
+#include "solver/flow/FlowDriver.hpp"
 #include "solver/io/AtomicFile.hpp"
 #include "solver/io/Csv.hpp"
 #include "solver/io/Json.hpp"
@@ -15,6 +16,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iomanip>
+#include <optional>
 #include <ostream>
 #include <sstream>
 #include <stdexcept>
@@ -71,6 +73,97 @@ std::string firstBadCell(const flow::IncompressibleFlow& fl) {
     return "residuals (fields still finite)";
 }
 
+// Unphysical growth without NaN: a cell faster than ten times the largest speed the deck
+// sets (CaseSetup::speedScale). Potential flow round a body reaches 2-3 times the free
+// stream and a vortex core no more; a flow ten times faster than anything driving it has
+// drawn its energy from the discretisation. Empty if none (or no speed scale).
+std::string unphysicalGrowth(const flow::IncompressibleFlow& fl, double speedScale) {
+    constexpr double factor = 10;
+    if (!(speedScale > 0)) return {};
+    const auto& m = fl.mesh();
+    core::Label worst = -1;
+    double fastest = 0;
+    for (core::Label c = 0; c < m.nCells; ++c) {
+        const double u = fl.U.cells[c].norm();
+        if (u > fastest) {
+            fastest = u;
+            worst = c;
+        }
+    }
+    const double global = m.comm.max(fastest);
+    if (!(global > factor * speedScale)) return {};
+    std::ostringstream s;
+    s << "unphysical growth: |U| = " << global << " m/s";
+    if (worst >= 0 && fastest == global) {
+        const Vec3& x = m.C[worst];
+        s << " in cell " << worst << " at (" << x.x() << ", " << x.y() << ", " << x.z() << ")";
+    }
+    s << ", more than " << factor << " times the largest speed the deck sets (" << speedScale
+      << " m/s: boundary and initial velocities, driving pressure gradient)";
+    return s.str();
+}
+
+// Time steps, Courant numbers and outer iterations of a transient run (this run's steps).
+struct StepStatistics {
+    int steps = 0, unconverged = 0, outerMax = 0;
+    long outerSum = 0;
+    double dtMin = 1e300, dtMax = 0, courantMax = 0, courantMeanSum = 0;
+
+    void add(const flow::StepResult& r, double dt) {
+        ++steps;
+        dtMin = std::min(dtMin, dt);
+        dtMax = std::max(dtMax, dt);
+        courantMax = std::max(courantMax, r.courant.max);
+        courantMeanSum += r.courant.mean;
+        outerSum += r.outerIterations;
+        outerMax = std::max(outerMax, r.outerIterations);
+        if (!r.converged) ++unconverged;
+    }
+    void write(io::Json& s, const flow::StepResult& last, const CaseSetup& c) const {
+        if (steps == 0) return;
+        io::Json dt = io::Json::object();
+        dt["adaptive"] = c.time.adaptive();
+        dt["min"] = dtMin;
+        dt["max"] = dtMax;
+        s["time_step"] = dt;
+        io::Json co = io::Json::object();
+        co["max"] = last.courant.max; // of the last step
+        co["mean"] = last.courant.mean;
+        co["max_over_run"] = courantMax;
+        co["mean_over_run"] = courantMeanSum / steps;
+        if (c.time.adaptive()) co["target"] = c.time.maxCourant;
+        s["courant"] = co;
+        io::Json o = io::Json::object();
+        o["correctors"] = c.flow.outerCorrectors;
+        o["tolerance"] = c.flow.outerTolerance;
+        o["mean"] = double(outerSum) / steps;
+        o["max"] = outerMax;
+        o["steps_not_converged"] = unconverged;
+        s["outer_iterations"] = o;
+    }
+};
+
+// The turbulence model in the flow's steps (FlowDriver stages): old time levels when a step
+// begins, its equations with the final U and phi of each step or steady iteration, and the
+// eddy viscosity for the next.
+class TurbulenceStage : public flow::StepParticipant {
+public:
+    TurbulenceStage(turbulence::TurbulenceModel& tm, flow::IncompressibleFlow& fl)
+        : tm_(tm), fl_(fl) {}
+    void beginStep(const core::TimeStep&) override { tm_.storeOldTime(); }
+    void endIteration(const core::TimeStep& ts, flow::Residuals& r) override {
+        for (const auto& t : tm_.correct(fl_.U, fl_.phi, ts)) {
+            r.transport.emplace_back(t.field, t.residual);
+            r.iterationsTransport = std::max(r.iterationsTransport, t.iterations);
+        }
+        fl_.setEddyViscosity(tm_.nut(), tm_.nutBoundary());
+    }
+
+private:
+    turbulence::TurbulenceModel& tm_;
+    flow::IncompressibleFlow& fl_;
+};
+
 // A restart from a checkpoint older than the history (a periodic checkpoint of a run that was
 // killed later): drop the rows after it, so the continued history has each row once.
 void trimHistory(const fs::path& file, double last) {
@@ -118,6 +211,8 @@ public:
         for (const auto& name : transportNames()) rc.push_back(name);
         rc.insert(rc.end(), {"continuity", "iterations_U", "iterations_p"});
         if (tm_) rc.push_back("iterations_turbulence");
+        if (c.transient)
+            rc.insert(rc.end(), {"dt", "Co_max", "Co_mean", "outer_iterations", "outer_residual"});
         residuals_ = std::make_unique<io::CsvWriter>(c.outputDirectory / "residuals.csv", rc, mode);
         if (!c.forces.empty()) {
             std::vector<std::string> cols{c.transient ? "time" : "iteration"};
@@ -129,7 +224,10 @@ public:
         }
     }
 
-    void history(int it, double t, const flow::Residuals& r) {
+    /// One row of the histories; `step` (transient) adds the step's size, Courant number
+    /// and outer iterations.
+    void history(int it, double t, const flow::Residuals& r, const flow::StepResult* step,
+                 double dt) {
         // forces are reductions: every rank computes them, rank 0 writes
         std::vector<flow::ForceResult> f;
         for (const auto& g : c_.forces) f.push_back(flow::computeForces(fl_, g));
@@ -145,6 +243,9 @@ public:
         }
         row.insert(row.end(), {r.continuity, double(r.iterationsU), double(r.iterationsP)});
         if (tm_) row.push_back(double(r.iterationsTransport));
+        if (step)
+            row.insert(row.end(), {dt, step->courant.max, step->courant.mean,
+                                   double(step->outerIterations), step->lastResidual});
         residuals_->row(row);
         if (forces_) {
             std::vector<double> row{c_.transient ? t : double(it)};
@@ -344,33 +445,35 @@ RunResult runCase(const io::Deck& deck, CaseSetup& c, int threads, std::ostream&
     const mesh::Communicator& comm = c.mesh->comm;
     RunLoopState loop;
     if (restart) loop = applyCheckpoint(*restart, *fl, tm.get());
+    if (restart && fl->lastStep() < 0) { // a checkpoint from before adaptive steps
+        flow::FlowState st = fl->state();
+        st.lastStep = c.time.step;
+        fl->setState(st);
+    }
     if (comm.master()) fs::create_directories(c.outputDirectory);
     if (comm.parallel()) MPI_Barrier(comm.comm());
     Outputs outputs(c, *fl, tm.get(), restart ? loop.iteration : -1, fl->time());
     const double energy0 = restart ? loop.kineticEnergyInitial : kineticEnergy(*fl);
 
+    // the flow and what takes part in its iterations and steps
+    flow::FlowDriver driver(*fl);
+    std::optional<TurbulenceStage> turbulenceStage;
+    if (tm) {
+        turbulenceStage.emplace(*tm, *fl);
+        driver.add(*turbulenceStage);
+    }
+    std::optional<flow::TimeControl> control;
+    if (c.transient) control.emplace(c.time);
+
     RunResult result;
     flow::Residuals r;
+    flow::StepResult sr;
+    StepStatistics stats;
     int it = loop.iteration, written = loop.fieldWriteIndex;
     double lastPrint = -1;
     double firstMax = restart ? loop.firstResidual : -1;
     std::vector<Vec3> goodU = fl->U.cells;
     std::vector<double> goodP = fl->p.cells;
-    // one steady iteration or time step of the flow, then of the turbulence model with the
-    // new velocity and fluxes (OpenFOAM's order), which gives momentum its next nu_t
-    auto advance = [&]() {
-        if (!tm) return c.transient ? fl->step() : fl->iterate();
-        const bool firstStep = fl->stepCount() == 0;
-        if (c.transient) tm->storeOldTime();
-        flow::Residuals res = c.transient ? fl->step() : fl->iterate();
-        for (const auto& t :
-             tm->correct(fl->U, fl->phi, c.transient ? c.flow.dt : 0.0, firstStep)) {
-            res.transport.emplace_back(t.field, t.residual);
-            res.iterationsTransport = std::max(res.iterationsTransport, t.iterations);
-        }
-        fl->setEddyViscosity(tm->nut(), tm->nutBoundary());
-        return res;
-    };
     auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
 
     auto progress = [&](bool force) {
@@ -383,9 +486,12 @@ RunResult runCase(const io::Deck& deck, CaseSetup& c, int threads, std::ostream&
         line << std::scientific << std::setprecision(2);
         double eta;
         if (c.transient) {
-            eta = fl->time() > 0 ? now * (c.endTime - fl->time()) / fl->time() : NAN;
+            eta = fl->time() > 0 ? now * (c.time.endTime - fl->time()) / fl->time() : NAN;
             line << "step " << it << "  t = " << std::defaultfloat << std::setprecision(6)
-                 << fl->time() << " s" << std::scientific << std::setprecision(2);
+                 << fl->time() << " s" << std::scientific << std::setprecision(2) << "  dt "
+                 << fl->lastStep() << "  Co " << std::fixed << sr.courant.max << " (mean "
+                 << sr.courant.mean << ")" << std::scientific;
+            if (c.flow.outerCorrectors > 1) line << "  outer " << sr.outerIterations;
         } else {
             // extrapolate the residual decay to the tolerance, capped by max_iterations
             const double rate = (firstMax > 0 && it > 1 && r.max() < firstMax)
@@ -416,14 +522,15 @@ RunResult runCase(const io::Deck& deck, CaseSetup& c, int threads, std::ostream&
 
     std::string where;
     const int maxIt = c.transient ? std::numeric_limits<int>::max() : c.maxIterations;
-    double nextWrite = c.writeInterval;
-    const double eps = 1e-9 * c.flow.dt;
-    if (restart && c.transient) {
-        nextWrite = loop.nextWriteTime;
+    double nextWrite = 0;
+    if (c.transient) {
+        nextWrite = restart ? loop.nextWriteTime : control->writeTimeAfter(fl->time());
         // a deck whose write interval changed since the checkpoint: the next write after now
-        if (c.writeInterval > 0)
-            while (nextWrite < fl->time() + eps) nextWrite += c.writeInterval;
+        if (nextWrite < fl->time() + control->tolerance())
+            nextWrite = control->writeTimeAfter(fl->time());
     }
+    // the Courant number of the last step (a restart continues with its fluxes)
+    double lastCourant = fl->lastStep() > 0 ? fl->courant(fl->lastStep()).max : 0.0;
     const fs::path checkpointFile = c.outputDirectory / "checkpoint.h5";
     auto checkpoint = [&](int iteration) {
         const RunLoopState s{iteration, written, nextWrite, firstMax, energy0};
@@ -435,13 +542,22 @@ RunResult runCase(const io::Deck& deck, CaseSetup& c, int threads, std::ostream&
         }
     };
     const int firstIt = loop.iteration + 1;
-    if (c.transient && fl->time() >= c.endTime - eps) result = {0, "completed"};
+    if (c.transient && fl->time() >= c.time.endTime - control->tolerance())
+        result = {0, "completed"};
     int lastStarted = firstIt - 1;
     for (it = firstIt; it <= maxIt && result.status.empty(); ++it) {
         lastStarted = it;
         std::string solverFailure;
+        flow::NextStep next;
         try {
-            r = advance();
+            if (c.transient) {
+                next = control->next(fl->time(), fl->lastStep(), lastCourant, nextWrite);
+                sr = driver.step(next.dt, next.end);
+                r = sr.first;
+                lastCourant = sr.courant.max;
+            } else {
+                r = driver.iterate();
+            }
         } catch (const core::SolverError& e) {
             r.Ux = NAN;
             std::ostringstream s;
@@ -454,8 +570,11 @@ RunResult runCase(const io::Deck& deck, CaseSetup& c, int threads, std::ostream&
             solverFailure = s.str();
         }
         if (firstMax < 0) firstMax = r.max();
-        if (diverged()) {
-            where = solverFailure.empty() ? firstBadCell(*fl) : solverFailure;
+        const std::string growth = solverFailure.empty() ? unphysicalGrowth(*fl, c.speedScale) : "";
+        if (diverged() || !growth.empty()) {
+            where = !solverFailure.empty() ? solverFailure
+                    : !growth.empty()      ? growth
+                                           : firstBadCell(*fl);
             // where it started: the fastest cell of the last good state
             std::size_t worst = 0;
             for (std::size_t i = 0; i < goodU.size(); ++i)
@@ -475,15 +594,15 @@ RunResult runCase(const io::Deck& deck, CaseSetup& c, int threads, std::ostream&
         }
         goodU = fl->U.cells;
         goodP = fl->p.cells;
-        outputs.history(it, fl->time(), r);
+        if (c.transient) stats.add(sr, fl->lastStep());
+        outputs.history(it, fl->time(), r, c.transient ? &sr : nullptr, fl->lastStep());
         progress(false);
         if (c.transient) {
-            if (fl->time() >= nextWrite - 1e-9 * c.flow.dt &&
-                fl->time() < c.endTime - 1e-9 * c.flow.dt) {
+            if (next.write && !next.last) {
                 outputs.fields(fl->time(), ++written);
-                nextWrite += c.writeInterval;
+                nextWrite = control->writeTimeAfter(fl->time());
             }
-            if (fl->time() >= c.endTime - 1e-9 * c.flow.dt) {
+            if (next.last) {
                 result = {0, "completed"};
                 break;
             }
@@ -531,6 +650,7 @@ RunResult runCase(const io::Deck& deck, CaseSetup& c, int threads, std::ostream&
     res["continuity"] = r.continuity;
     for (const auto& [name, value] : r.transport) res[name] = value;
     s["residuals"] = res;
+    if (c.transient) stats.write(s, sr, c);
     if (tm) s["turbulence_model"] = c.turbulence.model;
     io::Json integrals = io::Json::object();
     integrals["kinetic_energy_initial"] = energy0;
@@ -542,9 +662,12 @@ RunResult runCase(const io::Deck& deck, CaseSetup& c, int threads, std::ostream&
     s["bodies"] = io::Json::array();
     if (!where.empty()) s["diverged_at"] = where;
     if (comm.master()) io::writeJsonAtomically(c.outputDirectory / "summary.json", s);
-    if (result.exitCode == 3 && comm.master())
-        out << "freerun: diverged at iteration " << it << ": " << where
-            << "; the last good state is written to " << c.outputDirectory.string() << "\n";
+    if (result.exitCode == 3 && comm.master()) {
+        out << "freerun: diverged at " << (c.transient ? "step " : "iteration ") << it;
+        if (c.transient) out << " (t = " << fl->time() << " s)";
+        out << ": " << where << "; the last good state is written to " << c.outputDirectory.string()
+            << "\n";
+    }
     return result;
 }
 

@@ -7,10 +7,12 @@
 #include "ManoeuvreCommand.hpp"
 #include "Restart.hpp"
 #include "Runner.hpp"
+#include "SheddingCommand.hpp"
 
 #include "mesh/Quality.hpp"
 #include "mesh/readers/FoamPolyMesh.hpp"
 #include "postproc/Gci.hpp"
+#include "postproc/Oscillation.hpp"
 #include "solver/io/DeckSchema.hpp"
 #include "solver/io/VtkWriter.hpp"
 #include "solver/manoeuvring/ManoeuvreDeck.hpp"
@@ -40,6 +42,7 @@ usage:
   freerun check CASE.yaml [--set key.path=value ...]
   freerun mesh  CASE.yaml [--set key.path=value ...] [--openfoam DIR]
   freerun gci --key KEY.PATH FINE/summary.json MEDIUM/summary.json COARSE/summary.json
+  freerun shedding FORCES.csv [--lift COLUMN] [--drag COLUMN] [--from T] [--length L]
   freerun manoeuvre DECK.yaml
   freerun deck-reference          print the deck reference (docs/deck-reference.md)
   freerun manoeuvre-deck-reference  print docs/manoeuvre-deck-reference.md
@@ -55,6 +58,8 @@ commands:
           --openfoam DIR also writes DIR/constant/polyMesh for OpenFOAM
   gci     grid convergence index (Celik et al. 2008) of a summary.json value on three
           grids, fine to coarse; options in freerun gci --help
+  shedding  Strouhal number, mean drag and lift amplitude of vortex shedding from the
+          forces.csv of a transient run; options in freerun shedding --help
   manoeuvre  turning circle, zig-zag, vertical trapezoid, spiral, acceleration, drift and
           linear stability of a vehicle given by its coefficients; writes <name>.csv
           histories and summary.json to output.directory; freerun manoeuvre --help
@@ -293,6 +298,8 @@ int main(int argc, char** argv) {
         // a serial post-processing tool with options of its own
         if (argc > 1 && std::string(argv[1]) == "gci")
             return app::runGci(std::vector<std::string>(argv + 2, argv + argc), std::cout);
+        if (argc > 1 && std::string(argv[1]) == "shedding")
+            return app::runShedding(std::vector<std::string>(argv + 2, argv + argc), std::cout);
         if (argc > 1 && std::string(argv[1]) == "manoeuvre") {
             const std::vector<std::string> args(argv + 2, argv + argc);
             for (const auto& s : args)
@@ -337,7 +344,7 @@ int main(int argc, char** argv) {
         }
         if (a.command != "run" && a.command != "check" && a.command != "mesh")
             throw UsageError("unknown command '" + a.command +
-                             "' (expected run, check, mesh, gci or manoeuvre)");
+                             "' (expected run, check, mesh, gci, shedding or manoeuvre)");
         const int code = runCommand(a, world);
         if (const char* f = std::getenv("FREERUN_EXIT_FILE"); f && world.master())
             std::ofstream(f) << code << "\n";
@@ -347,6 +354,9 @@ int main(int argc, char** argv) {
         return 2;
     } catch (const postproc::GciError& e) {
         std::cerr << "freerun gci: " << e.what() << "\n(see freerun gci --help)\n";
+        return 2;
+    } catch (const postproc::OscillationError& e) {
+        std::cerr << "freerun shedding: " << e.what() << "\n(see freerun shedding --help)\n";
         return 2;
     } catch (const io::DeckError& e) {
         std::cerr << "freerun: error: " << e.what() << "\n";

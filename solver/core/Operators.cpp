@@ -134,15 +134,17 @@ namespace fvm {
 
 template <class T>
 FvMatrix<T> ddt(const VolField<T>& x, const std::vector<T>& old, const std::vector<T>& oldOld,
-                double dt, TimeScheme scheme, bool firstStep) {
+                const TimeStep& ts) {
+    if (!ts.transient()) throw std::invalid_argument("ddt needs a positive time step");
     const Mesh& m = x.mesh();
     FvMatrix<T> M(m);
-    const bool bdf2 = scheme == TimeScheme::bdf2 && !firstStep;
-    const double c0 = bdf2 ? 1.5 : 1.0, c1 = bdf2 ? 2.0 : 1.0, c2 = bdf2 ? -0.5 : 0.0;
+    const bool bdf2 = ts.secondOrder();
+    const BackwardDifference k = ts.coefficients();
+    const double c0 = k.c0, c1 = k.c1, c2 = k.c2;
     const Label nc = m.nCells;
 #pragma omp parallel for schedule(static) if (nc > minParallelLoop())
     for (Label c = 0; c < nc; ++c) {
-        const double vdt = m.V[c] / dt;
+        const double vdt = m.V[c] / ts.dt;
         M.A.diag[c] = c0 * vdt;
         M.source[c] = vdt * (c1 * old[c] + (bdf2 ? T(c2 * oldOld[c]) : zero<T>()));
     }
@@ -310,9 +312,9 @@ FvMatrix<T> laplacian(const std::vector<double>& gammaFace, const VolField<T>& x
 }
 
 template FvMatrix<double> ddt(const VolField<double>&, const std::vector<double>&,
-                              const std::vector<double>&, double, TimeScheme, bool);
+                              const std::vector<double>&, const TimeStep&);
 template FvMatrix<Vec3> ddt(const VolField<Vec3>&, const std::vector<Vec3>&,
-                            const std::vector<Vec3>&, double, TimeScheme, bool);
+                            const std::vector<Vec3>&, const TimeStep&);
 template FvMatrix<double> div(const std::vector<double>&, const VolField<double>&, ConvectionScheme,
                               const std::vector<Vec3>&);
 template FvMatrix<Vec3> div(const std::vector<double>&, const VolField<Vec3>&, ConvectionScheme,

@@ -8,6 +8,7 @@
 #include "Field.hpp"
 #include "Gradient.hpp"
 #include "LduMatrix.hpp"
+#include "TimeStep.hpp"
 
 #include <string>
 #include <vector>
@@ -16,9 +17,6 @@ namespace freerun::core {
 
 enum class ConvectionScheme { upwind, linear, linearUpwind, limitedLinear, vanLeer };
 ConvectionScheme convectionSchemeFromString(const std::string& s);
-
-enum class TimeScheme { bdf1, bdf2 };
-TimeScheme timeSchemeFromString(const std::string& s);
 
 template <class T> FvMatrix<T> operator+(FvMatrix<T> a, const FvMatrix<T>& b) {
     return a += b;
@@ -39,11 +37,11 @@ std::vector<double> interpolate(const Mesh& m, const std::vector<double>& cells,
 } // namespace fvc
 
 namespace fvm {
-/// Backward differences. `old` is x^n, `oldOld` x^{n-1} (ignored by BDF1 and on the first
-/// step, which falls back to BDF1).
+/// Backward differences (TimeStep::coefficients). `old` is x^n, `oldOld` x^{n-1} (ignored
+/// by BDF1 and on the first step, which falls back to BDF1).
 template <class T>
 FvMatrix<T> ddt(const VolField<T>& x, const std::vector<T>& old, const std::vector<T>& oldOld,
-                double dt, TimeScheme scheme, bool firstStep);
+                const TimeStep& ts);
 
 /// Convection div(phi x): upwind implicit, the chosen scheme by deferred correction.
 /// `grad` is the gradient of x (needed by linear-upwind and the TVD schemes).

@@ -147,6 +147,7 @@ FlowState IncompressibleFlow::state() const {
     st.gradP = gradP_;
     st.time = time_;
     st.steps = steps_;
+    st.lastStep = lastStep_;
     return st;
 }
 
@@ -180,6 +181,7 @@ void IncompressibleFlow::setState(const FlowState& st) {
     gradP_ = st.gradP;
     time_ = st.time;
     steps_ = st.steps;
+    lastStep_ = st.lastStep;
 }
 
 std::vector<double> IncompressibleFlow::staticPressureCells() const {
@@ -245,32 +247,45 @@ IncompressibleFlow::addTransposedStress(std::vector<Vec3> source,
 }
 
 Residuals IncompressibleFlow::iterate() {
-    return outerIteration(false, false, s_.alphaU, s_.alphaP);
+    return outerIteration(false, s_.alphaU, s_.alphaP);
 }
 
-Residuals IncompressibleFlow::step() {
-    if (!(s_.dt > 0)) throw std::invalid_argument("PIMPLE needs a positive time step");
+void IncompressibleFlow::beginStep(double dt, double end) {
+    if (!(dt > 0) || !std::isfinite(dt))
+        throw std::invalid_argument("a time step must be positive, found " + std::to_string(dt));
     UoldOld_ = Uold_;
     phiOldOld_ = phiOld_;
     Uold_ = U.cells;
     phiOld_ = phi;
-    const bool first = steps_ == 0;
-    Residuals first_res;
-    for (int outer = 0; outer < s_.outerCorrectors; ++outer) {
-        const bool last = outer == s_.outerCorrectors - 1;
-        // the final outer corrector is not relaxed (as OpenFOAM's PIMPLE)
-        const double aU = (s_.outerCorrectors > 1 && !last) ? s_.alphaU : 1.0;
-        const double aP = (s_.outerCorrectors > 1 && !last) ? s_.alphaP : 1.0;
-        Residuals r = outerIteration(true, first, aU, aP);
-        if (outer == 0) first_res = r;
-    }
-    time_ += s_.dt;
-    ++steps_;
-    return first_res;
+    ts_ = core::TimeStep{dt, lastStep_, s_.timeScheme};
+    stepEnd_ = std::isfinite(end) ? end : time_ + dt;
 }
 
-Residuals IncompressibleFlow::outerIteration(bool transient, bool firstStep, double alphaU,
-                                             double alphaP) {
+Residuals IncompressibleFlow::outerCorrector(bool relax) {
+    if (!ts_.transient()) throw std::logic_error("outerCorrector outside a time step");
+    return outerIteration(true, relax ? s_.alphaU : 1.0, relax ? s_.alphaP : 1.0);
+}
+
+void IncompressibleFlow::endStep() {
+    time_ = stepEnd_;
+    ++steps_;
+    lastStep_ = ts_.dt;
+}
+
+Courant IncompressibleFlow::courant(double dt) const {
+    const Mesh& m = mesh_;
+    double co = 0, sum = 0, volume = 0;
+    for (Label c = 0; c < m.nCells; ++c) {
+        double s = 0;
+        forEachCellFace(m, c, [&](Label f, bool) { s += std::abs(phi[f]); });
+        co = std::max(co, 0.5 * s * dt / m.V[c]);
+        sum += s;
+        volume += m.V[c];
+    }
+    return {m.comm.max(co), 0.5 * dt * m.comm.sum(sum) / m.comm.sum(volume)};
+}
+
+Residuals IncompressibleFlow::outerIteration(bool transient, double alphaU, double alphaP) {
     const Mesh& m = mesh_;
     // owned cells (rows, cell loops) and owned + ghost (cell arrays that faces read)
     const Label nc = m.nCells, nt = m.nCellsWithGhosts(), nf = m.nFaces(), ni = m.nInternalFaces();
@@ -286,8 +301,8 @@ Residuals IncompressibleFlow::outerIteration(bool transient, bool firstStep, dou
     // constant nu and solenoidal U; with an eddy viscosity it is the explicit
     // div(nu_eff dev2((grad U)^T)) (the trace part removed, as OpenFOAM's divDevReff)
     if (eddyViscosity_) UEqn.source = addTransposedStress(UEqn.source, gradU);
-    const bool bdf2 = s_.timeScheme == TimeScheme::bdf2 && !firstStep;
-    if (transient) UEqn += fvm::ddt(U, Uold_, UoldOld_, s_.dt, s_.timeScheme, firstStep);
+    const bool bdf2 = transient && ts_.secondOrder();
+    if (transient) UEqn += fvm::ddt(U, Uold_, UoldOld_, ts_);
     // driving pressure gradient (a uniform body force, kinematic)
     const Vec3 body = s_.pressureGradient / s_.density;
     if (body.squaredNorm() > 0 || !momentumSource.empty()) {
@@ -381,12 +396,24 @@ Residuals IncompressibleFlow::outerIteration(bool transient, bool firstStep, dou
             });
         }
         if (transient) {
-            const double c1 = bdf2 ? 2.0 : 1.0, c2 = bdf2 ? -0.5 : 0.0;
+            // the old face fluxes' departure from the interpolated old velocities, with the
+            // coefficients of the ddt term that put the old velocities into H. Scaled by
+            // the coupling coefficient 1 - min(|d^n| / |phi^n|, 1) (OpenFOAM's
+            // ddtCouplingCoeff): at full strength the departure d = phi - U_f.S is carried
+            // from step to step undamped where the time derivative dominates the diagonal
+            // (large cells, Courant << 1), and grows there (docs/theory.md, "Transient
+            // Rhie-Chow"); the coefficient switches the correction off wherever the
+            // departure is no longer small against the flux itself.
+            const BackwardDifference k = ts_.coefficients();
+            const double c1 = k.c1, c2 = k.c2, rdt = 1 / ts_.dt;
             const std::vector<double> rAUf = simplec ? faceValues(rAU) : rAf;
             parallelFor(ni, [&](Label f) {
-                double corr = c1 * (phiOld_[f] - interpolatedFlux(Uold_, f));
+                const double d0 = phiOld_[f] - interpolatedFlux(Uold_, f);
+                double corr = c1 * d0;
                 if (bdf2) corr += c2 * (phiOldOld_[f] - interpolatedFlux(UoldOld_, f));
-                phiHbyA[f] += rAUf[f] / s_.dt * corr;
+                const double coupling =
+                    1 - std::min(std::abs(d0) / (std::abs(phiOld_[f]) + 1e-300), 1.0);
+                phiHbyA[f] += coupling * rAUf[f] * rdt * corr;
             });
         }
         const std::vector<Vec3> noGrad;

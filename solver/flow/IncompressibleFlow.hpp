@@ -1,7 +1,13 @@
 #pragma once
 // Incompressible Navier-Stokes on a collocated mesh: SIMPLE/SIMPLEC (steady) and PIMPLE
-// (transient, BDF1/BDF2) with Rhie-Chow face fluxes that are independent of the
-// under-relaxation factor (Majumdar 1988) and of the time step (the "ddt correction").
+// (transient, BDF1/BDF2 on fixed or variable steps) with Rhie-Chow face fluxes that are
+// independent of the under-relaxation factor (Majumdar 1988) and of the time step (the
+// "ddt correction", limited by the coupling coefficient of docs/theory.md so that face
+// fluxes cannot drift away from the cell velocities).
+//
+// A time step runs in stages, which flow::FlowDriver calls (with the other participants of
+// the step: turbulence, bodies, sources): beginStep, outerCorrector (momentum predictor and
+// pressure correctors) once per outer iteration, endStep.
 //
 // Pressure is kinematic and solved as p_rgh = p/rho - g.(x - x_ref), so hydrostatics are
 // exact and a constant-density fluid needs no gravity term in momentum.
@@ -11,6 +17,7 @@
 #include "solver/core/LinearSolver.hpp"
 #include "solver/core/Operators.hpp"
 
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -35,6 +42,9 @@ struct FlowSettings {
     Algorithm algorithm = Algorithm::simple;
     double alphaU = 0.7, alphaP = 0.3;
     int outerCorrectors = 1, innerCorrectors = 2, nonOrthCorrectors = 1;
+    /// PIMPLE: the outer loop of a step ends once the initial residuals of an outer
+    /// iteration all fall below this (FlowDriver).
+    double outerTolerance = 1e-6;
     core::SolverSettings linearU{"bicgstab", "ilu", 1e-12, 0.01, 500};
     core::SolverSettings linearP{"cg", "amg", 1e-12, 0.01, 1000};
     core::ConvectionScheme convection = core::ConvectionScheme::linearUpwind;
@@ -43,7 +53,12 @@ struct FlowSettings {
     core::GradientMethod convectionGradient = core::GradientMethod::leastSquaresWeighted;
     core::GradientLimiter limiter = core::GradientLimiter::none;
     core::TimeScheme timeScheme = core::TimeScheme::bdf2;
-    double dt = 0.0;
+};
+
+/// Courant number Co = dt/(2V) sum_f |phi_f| of the cells (OpenFOAM's CourantNo): the
+/// largest and the volume-weighted mean.
+struct Courant {
+    double max = 0, mean = 0;
 };
 
 /// Residuals of one outer iteration (initial normalised residuals, OpenFOAM's definition).
@@ -69,6 +84,7 @@ struct FlowState {
     std::vector<Vec3> gradP; ///< lagged pressure gradient (boundary extrapolation); may be empty
     double time = 0;
     int steps = 0;
+    double lastStep = 0; ///< size of the last step taken, s (0 before the first)
 };
 
 class IncompressibleFlow {
@@ -89,11 +105,26 @@ public:
     void initialise();
     /// One SIMPLE/SIMPLEC iteration (steady).
     Residuals iterate();
-    /// One PIMPLE time step of size settings().dt; returns the first outer iteration's
-    /// residuals.
-    Residuals step();
+
+    /// Transient stages. beginStep: the present fields become the old time levels of a
+    /// step of size dt (BDF2 takes the last step's size for its coefficients). `end`, if
+    /// given, is the time the step ends at exactly (a write or end time that the step was
+    /// sized to reach, so that it is not missed by a rounding of time + dt).
+    void beginStep(double dt, double end = std::numeric_limits<double>::quiet_NaN());
+    /// One PIMPLE outer iteration (momentum predictor, pressure correctors) of the step
+    /// begun; `relax` applies the under-relaxation factors (all but the final iteration).
+    Residuals outerCorrector(bool relax);
+    /// Ends the step begun: the time advances by its size.
+    void endStep();
+    /// The step begun (between beginStep and endStep) or the last one taken.
+    const core::TimeStep& timeStep() const { return ts_; }
+
     double time() const { return time_; }
     int stepCount() const { return steps_; }
+    /// Size of the last step taken, s (0 before the first).
+    double lastStep() const { return lastStep_; }
+    /// Courant number of the present face fluxes over a step dt (collective).
+    Courant courant(double dt) const;
 
     /// The state a restart needs (see FlowState).
     FlowState state() const;
@@ -126,12 +157,15 @@ private:
     std::vector<double> phiOld_, phiOldOld_;
     double time_ = 0;
     int steps_ = 0;
+    double lastStep_ = 0;
+    double stepEnd_ = 0;
+    core::TimeStep ts_; ///< the step in progress (dt = 0 outside a step)
     Vec3 emptyDir_;
     bool skewed_ = false; ///< some face centre lies off its owner-neighbour line
     Label pinCell_ = -1;  ///< local index of global cell 0 if this rank owns it
     double pRef_ = 0;     ///< p_rgh held there in a closed domain: its initial value
 
-    Residuals outerIteration(bool transient, bool firstStep, double alphaU, double alphaP);
+    Residuals outerIteration(bool transient, double alphaU, double alphaP);
     void updateBackflowValues();
     std::vector<Vec3> gradP_; ///< latest pressure gradient (boundary extrapolation)
     /// Boundary values of p: its conditions, and linear extrapolation where U is fixed.

@@ -130,6 +130,22 @@ void checkHullIfHull(const DeckNode& mesh) {
                                   "mesh.speed only with mesh.target_yplus");
 }
 
+// time.max_step belongs to the adaptive step; the first step fits.
+void checkTimeControl(const DeckNode& t) {
+    const bool adaptive = t.has("max_courant");
+    if (!adaptive && t.has("max_step"))
+        throw t["max_step"].error("max_step without time.max_courant",
+                                  "time.max_step only with time.max_courant (the adaptive step)");
+    if (adaptive && t.has("max_step") && t["step"].number() > t["max_step"].number())
+        throw t["step"].error(formatNumber(t["step"].number()) + " s, above time.max_step = " +
+                                  formatNumber(t["max_step"].number()) + " s",
+                              "a first step no larger than time.max_step");
+    if (t["step"].number() > t["end"].number())
+        throw t["step"].error(
+            formatNumber(t["step"].number()) + " s",
+            "a time step no larger than time.end = " + formatNumber(t["end"].number()) + " s");
+}
+
 void checkTransientHasTime(const DeckNode& root) {
     if (root["solver"]["algorithm"].string() == "pimple" && !root.has("time"))
         throw root["solver"]["algorithm"].error(
@@ -320,7 +336,8 @@ Schema makeDeckSchema() {
         withDefault("non_orthogonal_correctors", integer().ge(0), "1",
                     "Extra pressure solves for the non-orthogonal correction."),
         withDefault("outer_tolerance", number().gt(0), "1e-6",
-                    "PIMPLE outer loop exits when the residuals fall below this."),
+                    "PIMPLE: a time step ends after the first outer iteration whose initial "
+                    "residuals all fall below this, or after `outer_correctors`."),
         section("linear",
                 mapOf({
                     section("U",
@@ -398,16 +415,29 @@ Schema makeDeckSchema() {
                 "initial field."),
     });
 
-    const Schema time = mapOf({
-        required("step", number("s").gt(0), "Time step."),
-        required("end", number("s").gt(0), "End time."),
-        derived(
-            "write_interval", number("s").gt(0), "`time.end`",
-            [](const DeckNode& t, const std::filesystem::path&) {
-                return formatNumber(t["end"].number());
-            },
-            "Simulated time between field writes."),
-    });
+    const Schema time =
+        mapOf({
+                  required("step", number("s").gt(0),
+                           "Time step; with `max_courant`, the first step."),
+                  required("end", number("s").gt(0), "End time."),
+                  derived(
+                      "write_interval", number("s").gt(0), "`time.end`",
+                      [](const DeckNode& t, const std::filesystem::path&) {
+                          return formatNumber(t["end"].number());
+                      },
+                      "Simulated time between field writes; fields are "
+                      "written at its multiples exactly (steps are sized to "
+                      "land on them)."),
+                  optional("max_courant", number().gt(0), "fixed `step`",
+                           "Adaptive time step (as pimpleFoam's adjustTimeStep): "
+                           "each step is sized for this largest Courant number "
+                           "Co = dt/(2V) sum|phi| of the cells."),
+                  optional("max_step", number("s").gt(0), "no limit", "Largest adaptive step."),
+                  withDefault("max_step_growth", number().gt(1).le(2), "1.2",
+                              "Largest ratio of an adaptive step to the one "
+                              "before (a step shrinks by up to a factor 5)."),
+              })
+            .check(checkTimeControl);
 
     const Schema initial = mapOf({
         withDefault("U", vec3("m/s"), "[0, 0, 0]", "Uniform initial velocity."),

@@ -83,8 +83,8 @@ private:
 
     std::vector<TransportResidual> solve(const VectorField&,
                                          const std::vector<Eigen::Matrix3d>& gradU,
-                                         const std::vector<double>& phi, double dt,
-                                         bool firstStep) override {
+                                         const std::vector<double>& phi,
+                                         const core::TimeStep& ts) override {
         const Mesh& m = mesh_;
         const Label nc = m.nCells, nAll = m.nCellsWithGhosts();
         const double nu = s_.nu;
@@ -139,10 +139,9 @@ private:
         }
         const double wFloor = 1e-12 * kInf(s_) / (s_.viscosityRatio * nu);
         std::vector<TransportResidual> res;
-        res.push_back(solveTransport(omega_, 1, phi, faceDiffusivity(gw, nu), SuW, SpW, dt,
-                                     firstStep, wFloor, wallCells, wallOmega));
-        res.push_back(
-            solveTransport(k_, 0, phi, faceDiffusivity(gk, nu), SuK, SpK, dt, firstStep, 0.0));
+        res.push_back(solveTransport(omega_, 1, phi, faceDiffusivity(gw, nu), SuW, SpW, ts, wFloor,
+                                     wallCells, wallOmega));
+        res.push_back(solveTransport(k_, 0, phi, faceDiffusivity(gk, nu), SuK, SpK, ts, 0.0));
         return res;
     }
 

@@ -54,8 +54,8 @@ private:
 
     std::vector<TransportResidual> solve(const VectorField&,
                                          const std::vector<Eigen::Matrix3d>& gradU,
-                                         const std::vector<double>& phi, double dt,
-                                         bool firstStep) override {
+                                         const std::vector<double>& phi,
+                                         const core::TimeStep& ts) override {
         const Mesh& m = mesh_;
         const Label nc = m.nCells, nAll = m.nCellsWithGhosts();
         const double nu = s_.nu;
@@ -103,8 +103,8 @@ private:
                 wall_.cellWallFace[static_cast<std::size_t>(wallCells[i])]);
             wallValues[i] = kappa * wall_.uTau[w] * wall_.y[w];
         }
-        return {solveTransport(nuTilda_, 0, phi, faceDiffusivity(gamma, nu / sigma), Su, Sp, dt,
-                               firstStep, 0.0, wallCells, wallValues)};
+        return {solveTransport(nuTilda_, 0, phi, faceDiffusivity(gamma, nu / sigma), Su, Sp, ts,
+                               0.0, wallCells, wallValues)};
     }
 
     void computeViscosity(const VectorField&, const std::vector<Eigen::Matrix3d>&) override {

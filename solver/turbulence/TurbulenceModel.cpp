@@ -92,11 +92,11 @@ void TurbulenceModel::storeOldTime() {
 }
 
 std::vector<TransportResidual> TurbulenceModel::correct(const VectorField& U,
-                                                        const std::vector<double>& phi, double dt,
-                                                        bool firstStep) {
+                                                        const std::vector<double>& phi,
+                                                        const core::TimeStep& ts) {
     const auto gradU = grad_(U);
     wall_.update(U);
-    auto res = solve(U, gradU, phi, dt, firstStep);
+    auto res = solve(U, gradU, phi, ts);
     computeViscosity(U, gradU);
     finishViscosity();
     return res;
@@ -182,15 +182,14 @@ void setValues(FvMatrix<double>& eqn, const std::vector<Label>& cells,
 TransportResidual TurbulenceModel::solveTransport(
     ScalarField& x, std::size_t fieldIndex, const std::vector<double>& phi,
     const std::vector<double>& gammaFace, const std::vector<double>& Su,
-    const std::vector<double>& Sp, double dt, bool firstStep, double floor,
+    const std::vector<double>& Sp, const core::TimeStep& ts, double floor,
     const std::vector<Label>& fixedCells, const std::vector<double>& fixedValues) {
     const Mesh& m = mesh_;
     const Label nc = m.nCells;
     const auto gradX = grad_(x);
     FvMatrix<double> eqn =
         fvm::div(phi, x, s_.convection, gradX) - fvm::laplacian(gammaFace, x, gradX);
-    if (dt > 0)
-        eqn += fvm::ddt(x, old_[fieldIndex], oldOld_[fieldIndex], dt, s_.timeScheme, firstStep);
+    if (ts.transient()) eqn += fvm::ddt(x, old_[fieldIndex], oldOld_[fieldIndex], ts);
     // div(phi x) - x div(phi): the convection of an incompressible flow, bounded while the
     // iterations have not yet made div(phi) zero
     const std::vector<double> divPhi = fvc::div(m, phi);

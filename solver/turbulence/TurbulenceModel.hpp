@@ -59,7 +59,6 @@ struct TurbulenceSettings {
     core::SolverSettings linear{"bicgstab", "ilu", 1e-14, 0.01, 200};
     core::ConvectionScheme convection = core::ConvectionScheme::upwind;
     core::GradientMethod gradient = core::GradientMethod::leastSquares;
-    core::TimeScheme timeScheme = core::TimeScheme::bdf2;
 };
 
 /// Initial normalised residual of one transported field in one iteration.
@@ -79,10 +78,10 @@ public:
     const Mesh& mesh() const { return mesh_; }
     const TurbulenceSettings& settings() const { return s_; }
 
-    /// One steady iteration (dt = 0) or one time step of size dt: solves the model's
-    /// equations with the current U and face fluxes, then updates the eddy viscosity.
+    /// One steady iteration (ts.dt = 0) or one time step ts: solves the model's equations
+    /// with the current U and face fluxes, then updates the eddy viscosity.
     std::vector<TransportResidual> correct(const VectorField& U, const std::vector<double>& phi,
-                                           double dt = 0, bool firstStep = false);
+                                           const core::TimeStep& ts = {});
     /// Transient runs: keep the present fields as the old time levels (before a step).
     void storeOldTime();
 
@@ -123,8 +122,8 @@ protected:
     /// The model's equations, once per iteration.
     virtual std::vector<TransportResidual> solve(const VectorField& U,
                                                  const std::vector<Eigen::Matrix3d>& gradU,
-                                                 const std::vector<double>& phi, double dt,
-                                                 bool firstStep) = 0;
+                                                 const std::vector<double>& phi,
+                                                 const core::TimeStep& ts) = 0;
     /// nu_t per owned cell from the model's fields.
     virtual void computeViscosity(const VectorField& U,
                                   const std::vector<Eigen::Matrix3d>& gradU) = 0;
@@ -137,7 +136,7 @@ protected:
                                      const std::vector<double>& phi,
                                      const std::vector<double>& gammaFace,
                                      const std::vector<double>& Su, const std::vector<double>& Sp,
-                                     double dt, bool firstStep, double floor,
+                                     const core::TimeStep& ts, double floor,
                                      const std::vector<Label>& fixedCells = {},
                                      const std::vector<double>& fixedValues = {});
 

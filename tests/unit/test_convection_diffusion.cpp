@@ -332,10 +332,10 @@ TEST(Ddt, BackwardDifferencesAreExactForTheirPolynomialDegree) {
     auto a = [&](Label c) { return 1.0 + m.C[c].x(); };
     auto b = [&](Label c) { return -2.0 + 3 * m.C[c].y(); };
     auto cq = [&](Label c) { return 0.7 + m.C[c].z(); };
-    auto levels = [&](bool quadratic) {
-        std::array<std::vector<double>, 3> x; // x^{n-1}, x^n, x^{n+1}
+    auto levels = [&](bool quadratic, double dt0 = 0.1) { // dt0 = dt: a fixed step
+        std::array<std::vector<double>, 3> x;             // x^{n-1}, x^n, x^{n+1}
         for (int k = 0; k < 3; ++k) {
-            const double t = t1 - (2 - k) * dt;
+            const double t = k == 2 ? t1 : k == 1 ? t1 - dt : t1 - dt - dt0;
             for (Label c = 0; c < m.nCells; ++c)
                 x[k].push_back(a(c) + b(c) * t + (quadratic ? cq(c) * t * t : 0.0));
         }
@@ -345,24 +345,33 @@ TEST(Ddt, BackwardDifferencesAreExactForTheirPolynomialDegree) {
     {
         const auto L = levels(true);
         x.cells = L[2];
-        const auto r = residual(fvm::ddt(x, L[1], L[0], dt, TimeScheme::bdf2, false), L[2]);
+        const auto r = residual(fvm::ddt(x, L[1], L[0], TimeStep{dt, dt, TimeScheme::bdf2}), L[2]);
         double worst = 0;
         for (Label c = 0; c < m.nCells; ++c)
             worst = std::max(worst, std::abs(r[c] - m.V[c] * (b(c) + 2 * cq(c) * t1)) / m.V[c]);
         EXPECT_LT(worst, 1e-12) << "BDF2 on a quadratic";
         // BDF1 on the same quadratic is first order: it sees dx/dt at t1 - dt/2
-        const auto r1 = residual(fvm::ddt(x, L[1], L[0], dt, TimeScheme::bdf1, false), L[2]);
+        const auto r1 = residual(fvm::ddt(x, L[1], L[0], TimeStep{dt, dt, TimeScheme::bdf1}), L[2]);
         // and BDF2 on its first step falls back to BDF1
-        const auto r1f = residual(fvm::ddt(x, L[1], L[0], dt, TimeScheme::bdf2, true), L[2]);
+        const auto r1f = residual(fvm::ddt(x, L[1], L[0], TimeStep{dt, 0, TimeScheme::bdf2}), L[2]);
         for (Label c = 0; c < m.nCells; ++c) {
             EXPECT_NEAR(r1[c] / m.V[c], b(c) + 2 * cq(c) * (t1 - dt / 2), 1e-12);
             EXPECT_NEAR(r1f[c], r1[c], 1e-15);
         }
     }
+    for (double dt0 : {0.04, 0.25}) {
+        // a variable step (adaptive time stepping): BDF2 with r = dt/dt0 is still exact on
+        // a quadratic
+        const auto L = levels(true, dt0);
+        x.cells = L[2];
+        const auto r = residual(fvm::ddt(x, L[1], L[0], TimeStep{dt, dt0, TimeScheme::bdf2}), L[2]);
+        for (Label c = 0; c < m.nCells; ++c)
+            EXPECT_NEAR(r[c] / m.V[c], b(c) + 2 * cq(c) * t1, 1e-11) << "dt0 = " << dt0;
+    }
     {
         const auto L = levels(false);
         x.cells = L[2];
-        const auto r = residual(fvm::ddt(x, L[1], L[0], dt, TimeScheme::bdf1, false), L[2]);
+        const auto r = residual(fvm::ddt(x, L[1], L[0], TimeStep{dt, dt, TimeScheme::bdf1}), L[2]);
         for (Label c = 0; c < m.nCells; ++c) EXPECT_NEAR(r[c] / m.V[c], b(c), 1e-12);
     }
     {
@@ -376,7 +385,7 @@ TEST(Ddt, BackwardDifferencesAreExactForTheirPolynomialDegree) {
             o2.push_back(u(t1));
         }
         U.cells = o2;
-        const auto r = residual(fvm::ddt(U, o1, o0, dt, TimeScheme::bdf2, false), o2);
+        const auto r = residual(fvm::ddt(U, o1, o0, TimeStep{dt, dt, TimeScheme::bdf2}), o2);
         for (Label c = 0; c < m.nCells; ++c)
             EXPECT_LT((r[c] / m.V[c] - Vec3(2 * t1, 2.0, -2 * t1 * cq(c))).norm(), 1e-12);
     }

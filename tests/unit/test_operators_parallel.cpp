@@ -197,8 +197,8 @@ TEST(OperatorsParallel, MatricesAndFluxesEqualTheWholeMesh) {
     EXPECT_LE(cellDiff(P.part, action(Lp, sp.cells), action(Lw, sw.cells)), kTol);
     EXPECT_LE(cellDiff(P.part, action(LUp, up.cells), action(LUw, uw.cells)), kTol);
     EXPECT_LE(cellDiff(P.part, Lp.A.sumMagOffDiag(), Lw.A.sumMagOffDiag()), kTol);
-    const auto ddtw = fvm::ddt(uw, uw.cells, uw.cells, 0.1, TimeScheme::bdf2, false);
-    const auto ddtp = fvm::ddt(up, up.cells, up.cells, 0.1, TimeScheme::bdf2, false);
+    const auto ddtw = fvm::ddt(uw, uw.cells, uw.cells, TimeStep{0.1, 0.1, TimeScheme::bdf2});
+    const auto ddtp = fvm::ddt(up, up.cells, up.cells, TimeStep{0.1, 0.1, TimeScheme::bdf2});
     EXPECT_LE(cellDiff(P.part, ddtp.source, ddtw.source), kTol);
     // face quantities, with the orientation of reversed processor faces
     EXPECT_LE(faceDiff(P.part, fvc::flux(up), fvc::flux(uw), true), kTol);

@@ -136,7 +136,7 @@ std::vector<double> allKernels() {
     put(out, fvc::div(m, phi));
     put(out, fvc::interpolate(s));
     put(out, fvc::interpolate(u));
-    put(out, fvm::ddt(u, u.cells, u.cells, 0.1, TimeScheme::bdf2, false));
+    put(out, fvm::ddt(u, u.cells, u.cells, TimeStep{0.1, 0.1, TimeScheme::bdf2}));
     FvMatrix<Vec3> E = fvm::div(phi, u, ConvectionScheme::linearUpwind, gu) - Lu;
     put(out, E.A.sumOffDiag());
     put(out, E.A.sumMagOffDiag());

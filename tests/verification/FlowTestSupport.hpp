@@ -3,7 +3,7 @@
 // orders and a steady driver with a residual target.
 
 #include "mesh/generators/BoxMesh.hpp"
-#include "solver/flow/IncompressibleFlow.hpp"
+#include "solver/flow/FlowDriver.hpp"
 
 #include <algorithm>
 #include <array>

@@ -64,10 +64,10 @@ TgvRun runTaylorGreen(const mesh::Mesh& m, int steps, core::TimeScheme scheme) {
     s.nu = kNu;
     s.algorithm = flow::Algorithm::pimple;
     s.timeScheme = scheme;
-    s.dt = kEndTime / steps;
     s.alphaU = 1.0;
     s.alphaP = 1.0;
     s.outerCorrectors = 4;
+    s.outerTolerance = 1e-300; // all four, whatever the residuals
     s.innerCorrectors = 2;
     s.nonOrthCorrectors = 0;
     s.convection = core::ConvectionScheme::linear;
@@ -80,11 +80,12 @@ TgvRun runTaylorGreen(const mesh::Mesh& m, int steps, core::TimeScheme scheme) {
         solver.p.cells[c] = exactP(m.C[c], 0.0);
     }
     solver.initialise();
+    flow::FlowDriver driver(solver);
     const auto t0 = std::chrono::steady_clock::now();
     const double e0 = kineticEnergy(m, solver.U.cells);
     TgvRun r;
     for (int n = 0; n < steps; ++n) {
-        solver.step();
+        driver.step(kEndTime / steps);
         const double ratio = kineticEnergy(m, solver.U.cells) / e0;
         const double exact = std::exp(-4 * kNu * kK * kK * solver.time());
         r.maxEnergyDeviation = std::max(r.maxEnergyDeviation, std::abs(ratio - exact) / exact);
