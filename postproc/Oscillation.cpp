@@ -90,6 +90,7 @@ Oscillation analyseOscillation(const std::vector<double>& t, const std::vector<d
         if (settled) break;
     }
     Oscillation o = windowStatistics(t, x, c.front(), c.back());
+    o.crossings = c;
     o.periods = static_cast<int>(c.size()) - 1;
     o.period = (c.back() - c.front()) / o.periods;
     o.frequency = 1 / o.period;
@@ -110,6 +111,10 @@ Shedding analyseShedding(const std::vector<double>& t, const std::vector<double>
     s.lift = analyseOscillation(t, lift, from);
     s.drag = windowStatistics(t, drag, s.lift.start, s.lift.end);
     s.drag.periods = s.lift.periods;
+    double sum = 0;
+    for (std::size_t k = 1; k < s.lift.crossings.size(); ++k)
+        sum += windowStatistics(t, drag, s.lift.crossings[k - 1], s.lift.crossings[k]).amplitude;
+    s.drag.amplitude = sum / s.lift.periods;
     s.strouhal = s.lift.frequency * length / speed;
     return s;
 }

@@ -21,13 +21,14 @@ public:
 };
 
 struct Oscillation {
-    int periods = 0;           ///< whole periods in the window
-    double start = 0, end = 0; ///< the window: first and last upward mean crossing, s
-    double period = 0;         ///< mean period, s
-    double frequency = 0;      ///< 1 / period, Hz
-    double mean = 0;           ///< time average over the window
-    double amplitude = 0;      ///< half the peak-to-peak of each period, averaged
-    double min = 0, max = 0;   ///< extremes in the window
+    int periods = 0;               ///< whole periods in the window
+    double start = 0, end = 0;     ///< the window: first and last upward mean crossing, s
+    double period = 0;             ///< mean period, s
+    double frequency = 0;          ///< 1 / period, Hz
+    double mean = 0;               ///< time average over the window
+    double amplitude = 0;          ///< half the peak-to-peak of each period, averaged
+    double min = 0, max = 0;       ///< extremes in the window
+    std::vector<double> crossings; ///< analyseOscillation: the upward mean crossings, s
 };
 
 /// The oscillation of x(t) after time `from` (t increasing). Throws OscillationError if
@@ -41,7 +42,8 @@ Oscillation windowStatistics(const std::vector<double>& t, const std::vector<dou
                              double start, double end);
 
 /// Vortex shedding from force coefficients: St from the lift's frequency, the lift's
-/// amplitude and the drag's mean and amplitude over the lift's window.
+/// amplitude and the drag's mean and amplitude over the lift's window (the amplitude of
+/// each lift period, averaged, as the lift's).
 struct Shedding {
     Oscillation lift, drag;
     double strouhal = 0; ///< f L / U

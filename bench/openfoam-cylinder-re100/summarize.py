@@ -1,20 +1,22 @@
 #!/usr/bin/env python3
 """Summarise an OpenFOAM v1912 pimpleFoam run of the cylinder at Re = 100.
 
-usage: summarize.py CASE [--t-start 70] [--wall-time SECONDS] [--ddt NAME]
+usage: summarize.py CASE --freerun PATH [--t-start 70] [--wall-time SECONDS] [--ddt NAME]
 
 Reads CASE/postProcessing/forceCoeffs/0/coefficient.dat (the forceCoeffs function object of
 system/controlDict), writes CASE/openfoam-forces.csv (time,Cd,Cl), analyses the periodic
 part of the signal (shedding_statistics) and the Courant numbers of CASE/log.pimpleFoam, and
 writes CASE/summary.txt, which it also prints.
 
-shedding_statistics() is the whole analysis and depends only on the three arrays, so it can
-be replaced by (or checked against) a freerun command reading openfoam-forces.csv.
+The shedding statistics are `freerun shedding` on openfoam-forces.csv (the same analysis as
+for freerun's forces.csv); they are also written to CASE/shedding.json.
 """
 import argparse
 import glob
+import json
 import os
 import re
+import subprocess
 import sys
 
 import numpy as np
@@ -52,66 +54,17 @@ def read_force_coefficients(case):
     return t_unique, data[idx, header.index('Cd')], data[idx, header.index('Cl')]
 
 
-def _trapezoid(y, x):
-    """integral of y over x by the trapezoidal rule (np.trapz is deprecated in NumPy 2)."""
-    return float(np.sum(0.5 * (y[1:] + y[:-1]) * np.diff(x)))
-
-
-def shedding_statistics(time, cd, cl, t_start, diameter=1.0, speed=1.0):
-    """Periodic-state statistics of the force coefficients from t >= t_start.
-
-    The shedding period comes from the upward crossings of the lift coefficient through its
-    mean over the window, located by linear interpolation between samples. Only whole
-    periods are used: from the first to the last upward crossing in the window.
-      St           f D / U with f = (number of whole periods) / (their total duration)
-      Cd_mean      time average of Cd over the whole periods (trapezoidal rule)
-      Cl_amplitude half the peak-to-peak of Cl in each period, averaged over the periods
-      Cd_amplitude the same for Cd (Cd oscillates twice per lift period)
-    """
-    time, cd, cl = (np.asarray(a, dtype=float) for a in (time, cd, cl))
-    w = time >= t_start
-    t, d, l = time[w], cd[w], cl[w]
-    if len(t) < 3:
-        raise ValueError('fewer than 3 samples after t = %g' % t_start)
-    level = l.mean()
-    up = np.nonzero((l[:-1] < level) & (l[1:] >= level))[0]
-    crossings = t[up] + (level - l[up]) / (l[up + 1] - l[up]) * (t[up + 1] - t[up])
-    periods = len(crossings) - 1
-    if periods < 1:
-        raise ValueError('fewer than two upward mean crossings of Cl after t = %g' % t_start)
-    frequency = periods / (crossings[-1] - crossings[0])
-
-    def on(t0, t1, y):
-        """samples of y in [t0, t1], with the end points interpolated."""
-        inside = (t > t0) & (t < t1)
-        tt = np.concatenate(([t0], t[inside], [t1]))
-        yy = np.concatenate(([np.interp(t0, t, y)], y[inside], [np.interp(t1, t, y)]))
-        return tt, yy
-
-    tt, dd = on(crossings[0], crossings[-1], d)
-    cd_mean = _trapezoid(dd, tt) / (tt[-1] - tt[0])
-    cl_half, cd_half, cl_mean = [], [], []
-    for t0, t1 in zip(crossings[:-1], crossings[1:]):
-        tl, yl = on(t0, t1, l)
-        _, yd = on(t0, t1, d)
-        cl_half.append(0.5 * (yl.max() - yl.min()))
-        cd_half.append(0.5 * (yd.max() - yd.min()))
-        cl_mean.append(_trapezoid(yl, tl) / (t1 - t0))
-    period = 1.0 / frequency
-    return {
-        'window_start': t_start,
-        'first_crossing': crossings[0],
-        'last_crossing': crossings[-1],
-        'periods': periods,
-        'period': period,
-        'period_spread': float(np.ptp(np.diff(crossings))) if periods > 1 else 0.0,
-        'St': frequency * diameter / speed,
-        'Cd_mean': cd_mean,
-        'Cd_amplitude': float(np.mean(cd_half)),
-        'Cl_amplitude': float(np.mean(cl_half)),
-        'Cl_amplitude_spread': float(np.ptp(cl_half)),
-        'Cl_mean': float(np.mean(cl_mean)),
-    }
+def shedding_statistics(freerun, forces_csv, t_start, output):
+    """St, mean Cd and the Cl and Cd amplitudes over the whole lift periods after t_start,
+    by `freerun shedding` (postproc/Oscillation: the one implementation of the analysis,
+    the same for freerun's forces.csv and OpenFOAM's coefficients)."""
+    r = subprocess.run([freerun, 'shedding', forces_csv, '--time', 'time', '--lift', 'Cl',
+                        '--drag', 'Cd', '--from', str(t_start), '--output', output],
+                       capture_output=True, text=True)
+    if r.returncode != 0:
+        raise ValueError(r.stderr.strip() or r.stdout.strip())
+    with open(output) as f:
+        return json.load(f)
 
 
 def courant_numbers(log, t_start):
@@ -141,6 +94,9 @@ def main():
                     help='start of the analysis window in s (default 70)')
     ap.add_argument('--wall-time', type=float, help='pimpleFoam wall time in s, reported')
     ap.add_argument('--ddt', help='time scheme, reported')
+    ap.add_argument('--freerun', default='freerun', help='the freerun executable')
+    ap.add_argument('--compare', help="freerun's shedding.json of the same case: print both")
+    ap.add_argument('--freerun-wall-time', type=float, help="freerun's wall time in s")
     a = ap.parse_args()
 
     t, cd, cl = read_force_coefficients(a.case)
@@ -154,18 +110,18 @@ def main():
         out.append('ddt scheme             %s' % a.ddt)
     out.append('samples                %d, t = %g .. %g s, deltaT %g s'
                % (len(t), t[0], t[-1], t[1] - t[0] if len(t) > 1 else 0))
+    s = None
     try:
-        s = shedding_statistics(t, cd, cl, a.t_start)
+        s = shedding_statistics(a.freerun, os.path.join(a.case, 'openfoam-forces.csv'),
+                                a.t_start, os.path.join(a.case, 'shedding.json'))
         out += [
             'window                 t >= %g s: %d whole periods, %.4f .. %.4f s'
-            % (s['window_start'], s['periods'], s['first_crossing'], s['last_crossing']),
-            'St                     %.4f   (period %.4f s, spread of periods %.2e s)'
-            % (s['St'], s['period'], s['period_spread']),
-            'Cd_mean                %.4f' % s['Cd_mean'],
-            'Cd_amplitude           %.4f' % s['Cd_amplitude'],
-            'Cl_amplitude           %.4f   (spread over periods %.2e)'
-            % (s['Cl_amplitude'], s['Cl_amplitude_spread']),
-            'Cl_mean                %.4f' % s['Cl_mean'],
+            % (a.t_start, s['periods'], s['window'][0], s['window'][1]),
+            'St                     %.4f   (period %.4f s)' % (s['strouhal'], 1 / s['frequency']),
+            'Cd_mean                %.4f' % s['drag']['mean'],
+            'Cd_amplitude           %.4f' % s['drag']['amplitude'],
+            'Cl_amplitude           %.4f' % s['lift']['amplitude'],
+            'Cl_mean                %.4f' % s['lift']['mean'],
         ]
     except ValueError as e:
         out.append('shedding statistics    not available: %s' % e)
@@ -177,8 +133,22 @@ def main():
                       'none' if co_window is None else '%.4f' % co_window))
     if a.wall_time is not None:
         out.append('wall_time              %.1f s' % a.wall_time)
+    if a.compare and s is not None:
+        with open(a.compare) as f:
+            fr = json.load(f)
+        of = s
+        out += ['', 'side by side (t >= %g s)     freerun    OpenFOAM   freerun/OpenFOAM' % a.t_start]
+        for name, x, y in [('St', fr['strouhal'], of['strouhal']),
+                           ('Cd_mean', fr['drag']['mean'], of['drag']['mean']),
+                           ('Cl_amplitude', fr['lift']['amplitude'], of['lift']['amplitude']),
+                           ('Cd_amplitude', fr['drag']['amplitude'], of['drag']['amplitude'])]:
+            out.append('%-28s %9.5f  %9.5f   %.4f' % (name, x, y, x / y))
+        if a.wall_time and a.freerun_wall_time:
+            out.append('%-28s %9.1f  %9.1f   %.3f' % ('wall time (s, 1 thread)', a.freerun_wall_time,
+                                                      a.wall_time, a.freerun_wall_time / a.wall_time))
     text = '\n'.join(out) + '\n'
-    with open(os.path.join(a.case, 'summary.txt'), 'w') as f:
+    name = 'comparison.txt' if a.compare else 'summary.txt'
+    with open(os.path.join(a.case, name), 'w') as f:
         f.write(text)
     sys.stdout.write(text)
 

@@ -471,6 +471,7 @@ RunResult runCase(const io::Deck& deck, CaseSetup& c, int threads, std::ostream&
     StepStatistics stats;
     int it = loop.iteration, written = loop.fieldWriteIndex;
     double lastPrint = -1;
+    const double startTime = fl->time();
     double firstMax = restart ? loop.firstResidual : -1;
     std::vector<Vec3> goodU = fl->U.cells;
     std::vector<double> goodP = fl->p.cells;
@@ -486,7 +487,9 @@ RunResult runCase(const io::Deck& deck, CaseSetup& c, int threads, std::ostream&
         line << std::scientific << std::setprecision(2);
         double eta;
         if (c.transient) {
-            eta = fl->time() > 0 ? now * (c.time.endTime - fl->time()) / fl->time() : NAN;
+            // this run's rate (a restart starts at the checkpoint's time)
+            const double done = fl->time() - startTime;
+            eta = done > 0 ? now * (c.time.endTime - fl->time()) / done : NAN;
             line << "step " << it << "  t = " << std::defaultfloat << std::setprecision(6)
                  << fl->time() << " s" << std::scientific << std::setprecision(2) << "  dt "
                  << fl->lastStep() << "  Co " << std::fixed << sr.courant.max << " (mean "

@@ -258,7 +258,30 @@ void IncompressibleFlow::beginStep(double dt, double end) {
     Uold_ = U.cells;
     phiOld_ = phi;
     ts_ = core::TimeStep{dt, lastStep_, s_.timeScheme};
+    // from the state alone (not carried over from the last step), so a restart takes the
+    // same values
+    UoldFlux_ = reconstructedFlux(Uold_);
+    if (ts_.secondOrder()) UoldOldFlux_ = reconstructedFlux(UoldOld_);
     stepEnd_ = std::isfinite(end) ? end : time_ + dt;
+}
+
+std::vector<double> IncompressibleFlow::reconstructedFlux(const std::vector<Vec3>& u) const {
+    const Mesh& m = mesh_;
+    const Label ni = m.nInternalFaces();
+    std::vector<double> flux(static_cast<std::size_t>(ni));
+    parallelFor(ni, [&](Label f) {
+        const double w = m.weight[f];
+        flux[f] = (w * u[m.owner[f]] + (1 - w) * u[m.neighbour[f]]).dot(m.Sf[f]);
+    });
+    if (skewed_) {
+        VectorField v("Uold", m);
+        v.patches = U.patches;
+        v.cells = u;
+        v.boundary = U.boundary;
+        const auto g = grad_(v);
+        parallelFor(ni, [&](Label f) { flux[f] += skewCorrection(m, g, f); });
+    }
+    return flux;
 }
 
 Residuals IncompressibleFlow::outerCorrector(bool relax) {
@@ -396,24 +419,20 @@ Residuals IncompressibleFlow::outerIteration(bool transient, double alphaU, doub
             });
         }
         if (transient) {
-            // the old face fluxes' departure from the interpolated old velocities, with the
-            // coefficients of the ddt term that put the old velocities into H. Scaled by
-            // the coupling coefficient 1 - min(|d^n| / |phi^n|, 1) (OpenFOAM's
-            // ddtCouplingCoeff): at full strength the departure d = phi - U_f.S is carried
-            // from step to step undamped where the time derivative dominates the diagonal
-            // (large cells, Courant << 1), and grows there (docs/theory.md, "Transient
-            // Rhie-Chow"); the coefficient switches the correction off wherever the
-            // departure is no longer small against the flux itself.
+            // the old face fluxes' departure d = phi - (U_f.S + skewness correction) from the
+            // old velocities, with the coefficients of the ddt term that put the old
+            // velocities into H. The old velocities must be reconstructed exactly as phiHbyA
+            // reconstructs HbyA: with the plain interpolation here, the skewness correction
+            // of every earlier step was carried on in d, at the rate c1 rAU/dt -> 1 where
+            // the time derivative dominates the diagonal, and piled up until the flux left
+            // the cell velocities behind (issue 11, docs/theory.md "Transient Rhie-Chow").
             const BackwardDifference k = ts_.coefficients();
             const double c1 = k.c1, c2 = k.c2, rdt = 1 / ts_.dt;
             const std::vector<double> rAUf = simplec ? faceValues(rAU) : rAf;
             parallelFor(ni, [&](Label f) {
-                const double d0 = phiOld_[f] - interpolatedFlux(Uold_, f);
-                double corr = c1 * d0;
-                if (bdf2) corr += c2 * (phiOldOld_[f] - interpolatedFlux(UoldOld_, f));
-                const double coupling =
-                    1 - std::min(std::abs(d0) / (std::abs(phiOld_[f]) + 1e-300), 1.0);
-                phiHbyA[f] += coupling * rAUf[f] * rdt * corr;
+                double corr = c1 * (phiOld_[f] - UoldFlux_[f]);
+                if (bdf2) corr += c2 * (phiOldOld_[f] - UoldOldFlux_[f]);
+                phiHbyA[f] += rAUf[f] * rdt * corr;
             });
         }
         const std::vector<Vec3> noGrad;

@@ -155,6 +155,10 @@ private:
     bool eddyViscosity_ = false; ///< nu_t set: add the transposed stress term
     std::vector<Vec3> Uold_, UoldOld_;
     std::vector<double> phiOld_, phiOldOld_;
+    /// The old velocities' face fluxes as phiHbyA reconstructs a velocity (interpolation and
+    /// skewness correction), internal faces, set by beginStep: the ddt correction's old
+    /// flux defect is phiOld - these, so that the skewness correction is not counted twice.
+    std::vector<double> UoldFlux_, UoldOldFlux_;
     double time_ = 0;
     int steps_ = 0;
     double lastStep_ = 0;
@@ -166,6 +170,9 @@ private:
     double pRef_ = 0;     ///< p_rgh held there in a closed domain: its initial value
 
     Residuals outerIteration(bool transient, double alphaU, double alphaP);
+    /// u_f.S_f + skewness correction on internal faces of cell values u (owned and ghost)
+    /// with U's boundary values.
+    std::vector<double> reconstructedFlux(const std::vector<Vec3>& u) const;
     void updateBackflowValues();
     std::vector<Vec3> gradP_; ///< latest pressure gradient (boundary extrapolation)
     /// Boundary values of p: its conditions, and linear extrapolation where U is fixed.

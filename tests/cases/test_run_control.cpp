@@ -13,6 +13,24 @@
 using namespace freerun::testing;
 namespace fs = std::filesystem;
 
+namespace {
+// A run that diverged: exit 3, the place named, summary.json says so, the fields of the last
+// good state written and only finite numbers logged. Returns summary.json.
+freerun::io::Json expectDiverged(const CommandResult& r, const fs::path& dir, const char* at) {
+    EXPECT_EQ(r.exitCode, 3) << r.output;
+    EXPECT_NE(r.output.find(std::string("diverged at ") + at), std::string::npos) << r.output;
+    const auto s = readJson(dir / "summary.json");
+    EXPECT_EQ(s.at("status").asString(), "diverged");
+    EXPECT_TRUE(s.contains("diverged_at"));
+    EXPECT_TRUE(fs::exists(dir / "fields.pvd"));
+    const auto res = freerun::io::readCsv(dir / "residuals.csv");
+    EXPECT_GE(res.rows.size(), 1u);
+    for (const auto& row : res.rows)
+        for (double v : row) EXPECT_TRUE(std::isfinite(v)) << "a non-finite residual was logged";
+    return s;
+}
+} // namespace
+
 TEST(RunControl, DivergenceExitsWith3AndWritesLastGoodState) {
     // Re 1000 cavity with plain SIMPLE and no under-relaxation blows up within a few
     // iterations
@@ -22,16 +40,33 @@ TEST(RunControl, DivergenceExitsWith3AndWritesLastGoodState) {
                               " --set solver.relaxation.p=1 --set mesh.cells=[32,32,1]"
                               " --set output.directory=" +
                               dir.string());
-    EXPECT_EQ(r.exitCode, 3) << r.output;
-    EXPECT_NE(r.output.find("diverged at iteration"), std::string::npos) << r.output;
+    expectDiverged(r, dir, "iteration");
     EXPECT_NE(r.output.find("in cell"), std::string::npos) << r.output;
-    const auto s = readJson(dir / "summary.json");
-    EXPECT_EQ(s.at("status").asString(), "diverged");
-    EXPECT_TRUE(s.contains("diverged_at"));
     EXPECT_TRUE(fs::exists(dir / "fields_1.vtu"));
-    const auto res = freerun::io::readCsv(dir / "residuals.csv");
-    for (const auto& row : res.rows)
-        for (double v : row) EXPECT_TRUE(std::isfinite(v)) << "a non-finite residual was logged";
+}
+
+TEST(RunControl, UnphysicalGrowthWithoutNaNExitsWith3) {
+    // cylinder Re 100 at a step of 5 s (Courant ~450) with a single pressure corrector: the
+    // velocity grows step by step, finite all the while, until a cell is more than ten
+    // times faster than anything the deck sets (issue 11: such a run used to end
+    // "completed")
+    const auto dir = scratch("growth");
+    const auto r = runFreerun("run " + caseDeck("cylinder-re100") +
+                              " --set mesh.cells_around=48 --set mesh.cells_radial=32"
+                              " --set time.step=5 --set time.end=200"
+                              " --set solver.inner_correctors=1 --set output.directory=" +
+                              dir.string());
+    const auto s = expectDiverged(r, dir, "step");
+    const std::string where = s.at("diverged_at").asString();
+    EXPECT_NE(where.find("unphysical growth"), std::string::npos) << where;
+    // the last good state is under the bound of 10 times the deck's 1.02 m/s
+    const auto at = where.find("the last good state has its largest |U| = ");
+    ASSERT_NE(at, std::string::npos) << where;
+    EXPECT_LT(std::stod(where.substr(at + 42)), 10 * 1.0198);
+    EXPECT_LT(s.at("time").asNumber(), 200);
+    EXPECT_FALSE(fs::exists(dir / "checkpoint.h5")) << "no checkpoint of a diverged run";
+    // steps logged before the one that grew too fast, all finite (expectDiverged)
+    EXPECT_GE(freerun::io::readCsv(dir / "residuals.csv").rows.size(), 2u);
 }
 
 TEST(RunControl, SigtermFinishesTheIterationWritesResultsAndExitsWith4) {

@@ -16,20 +16,17 @@
 //  (b) Time-step independence (the ddt consistency correction): PIMPLE (one outer, two
 //      pressure correctors) with BDF1 and BDF2 at dt = 0.25 and 4 dt = 1 s (CFL 8 and 32)
 //      marched to steady state, compared with each other and with SIMPLE. Measured with
-//      the correction scaled by its coupling coefficient (BDF1 / BDF2): dt vs 4 dt dU
-//      1.8e-4 / 2.6e-4, dt vs SIMPLE 2.4e-4 / 3.5e-4, 4 dt vs SIMPLE 6.0e-5 / 9.0e-5;
-//      with the unscaled correction (before issue 11): 6.0e-5 / 8.7e-5, 8.1e-5 / 1.2e-4,
-//      2.1e-5 / 3.1e-5; without any (measured once): 1.3e-3 / 1.8e-3, 1.7e-3 / 2.5e-3,
-//      4.4e-4 / 6.5e-4. Asserted below 4e-4, which every run without the correction fails.
-//      The coefficient 1 - min(|d|/|phi|, 1) of the old flux defect d (OpenFOAM's
-//      ddtCouplingCoeff) is what keeps vortex shedding stable (docs/theory.md, "Transient
-//      Rhie-Chow"); at a steady state it is below 1 where the flux is small against the
-//      Rhie-Chow defect (the cavity's centre), which is the dt-dependence left. The
-//      correction is not exact either in this (OpenFOAM-like) form: it multiplies the
-//      old-time flux defect by the interpolated rAU_f, while the Rhie-Chow term
-//      interpolates rAU grad p cell by cell, so a defect of order (dt-term / A) times the
-//      squared relative jump of A between neighbours (the wall cells) remains. Both fall
-//      as 1/dt (dt vs SIMPLE is 3.9 times 4 dt vs SIMPLE).
+//      the correction (BDF1 / BDF2): dt vs 4 dt dU 6.0e-5 / 8.7e-5, dt vs SIMPLE 8.1e-5 /
+//      1.2e-4, 4 dt vs SIMPLE 2.1e-5 / 3.1e-5; without it (measured once): 1.3e-3 /
+//      1.8e-3, 1.7e-3 / 2.5e-3, 4.4e-4 / 6.5e-4. Asserted below 1.5e-4, which every run
+//      without the correction fails. Scaled by OpenFOAM's coupling coefficient
+//      1 - min(|d|/|phi|, 1) (tried in issue 11) the differences were three times larger
+//      (2.4e-4 / 3.5e-4 dt vs SIMPLE) and the lift of a shedding cylinder noisy; the
+//      correction stays unscaled. It is not exact in this (OpenFOAM-like) form: it
+//      multiplies the old-time flux defect by the interpolated rAU_f, while the Rhie-Chow
+//      term interpolates rAU grad p cell by cell, so a defect of order (dt-term / A) times
+//      the squared relative jump of A between neighbours (the wall cells) remains; it falls
+//      as 1/dt (dt vs SIMPLE is 3.8 times 4 dt vs SIMPLE).
 #include "FlowTestSupport.hpp"
 
 #include <gtest/gtest.h>
@@ -206,9 +203,9 @@ TEST(FlowConsistency, PimpleSteadyStateIndependentOfTimeStep) {
         report("  4 dt vs SIMPLE", br);
         ASSERT_LT(a.residual, 1e-10);
         ASSERT_LT(b.residual, 1e-10);
-        EXPECT_LT(ab.max(), 4e-4);
-        EXPECT_LT(ar.max(), 4e-4);
-        EXPECT_LT(br.max(), 4e-4);
+        EXPECT_LT(ab.max(), 1.5e-4);
+        EXPECT_LT(ar.max(), 1.5e-4);
+        EXPECT_LT(br.max(), 1.5e-4);
         // the remaining defect vanishes as dt grows: 4 dt is closer to SIMPLE than dt
         EXPECT_LT(br.max(), 0.5 * ar.max());
     }
