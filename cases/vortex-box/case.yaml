@@ -24,11 +24,9 @@ fluid:
   gravity: [0, 0, 0]
 solver:
   algorithm: pimple
-  outer_correctors: 2
+  outer_correctors: 1
   inner_correctors: 2
   non_orthogonal_correctors: 0
-  outer_tolerance: 1e-12
-  relaxation: {U: 1, p: 1}
   linear:
     U: {tolerance: 1e-13, relative_tolerance: 0}
     p: {tolerance: 1e-13, relative_tolerance: 0}

@@ -328,6 +328,7 @@ CaseSetup setupCase(const io::Deck& deck, const mesh::Communicator& comm) {
     f.convectionGradient = core::gradientMethodFromString(c.convectionGradient);
     f.limiter = core::gradientLimiterFromString(sch["gradient_limiter"].string());
     f.timeScheme = core::timeSchemeFromString(sch["time"].string());
+    f.extrapolatedPredictor = sch["time_predictor"].string() == "extrapolated";
     c.maxIterations = sol["max_iterations"].integer();
     c.tolerance = sol["tolerance"].number();
     c.transient = f.algorithm == flow::Algorithm::pimple;

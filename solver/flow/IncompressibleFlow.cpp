@@ -262,6 +262,24 @@ void IncompressibleFlow::beginStep(double dt, double end) {
     // same values
     UoldFlux_ = reconstructedFlux(Uold_);
     if (ts_.secondOrder()) UoldOldFlux_ = reconstructedFlux(UoldOld_);
+    // The first outer iteration evaluates every explicit part of the momentum equation (the
+    // deferred corrections of convection and of non-orthogonal diffusion, the transposed
+    // stress, the convecting flux) at the iterate it starts from. From U^n that is an error
+    // O(dt) at t^{n+1}, which makes BDF2 with one outer corrector first order: the lift
+    // amplitude of the Re 100 cylinder fell by 8 % from max Co 1 to 0.25 (docs/theory.md,
+    // "Predictor of a BDF2 step"). Starting from the linear extrapolation U* = (1 + r) U^n - r
+    // U^{n-1}, phi* likewise (divergence-free as both levels are), r = dt/dt0, the error is O(dt^2)
+    // (the extrapolated explicit terms of the SBDF2 scheme, Ascher, Ruuth & Wetton, SIAM J. Numer.
+    // Anal. 32, 1995). U* is also the linear solver's initial guess.
+    if (ts_.secondOrder() && s_.extrapolatedPredictor) {
+        const double r = ts_.dt / ts_.dt0;
+        parallelFor(static_cast<Label>(U.cells.size()),
+                    [&](Label c) { U.cells[c] = (1 + r) * Uold_[c] - r * UoldOld_[c]; });
+        parallelFor(static_cast<Label>(phi.size()),
+                    [&](Label f) { phi[f] = (1 + r) * phiOld_[f] - r * phiOldOld_[f]; });
+        updateBackflowValues();
+        U.correctBoundary(&phi);
+    }
     stepEnd_ = std::isfinite(end) ? end : time_ + dt;
 }
 

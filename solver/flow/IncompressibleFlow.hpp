@@ -53,6 +53,9 @@ struct FlowSettings {
     core::GradientMethod convectionGradient = core::GradientMethod::leastSquaresWeighted;
     core::GradientLimiter limiter = core::GradientLimiter::none;
     core::TimeScheme timeScheme = core::TimeScheme::bdf2;
+    /// BDF2: start each step from U and phi extrapolated linearly from the last two steps
+    /// (false: from the last step's, as pimpleFoam). See IncompressibleFlow::beginStep.
+    bool extrapolatedPredictor = true;
 };
 
 /// Courant number Co = dt/(2V) sum_f |phi_f| of the cells (OpenFOAM's CourantNo): the
@@ -107,7 +110,9 @@ public:
     Residuals iterate();
 
     /// Transient stages. beginStep: the present fields become the old time levels of a
-    /// step of size dt (BDF2 takes the last step's size for its coefficients). `end`, if
+    /// step of size dt (BDF2 takes the last step's size for its coefficients). A BDF2 step
+    /// then starts from U and phi extrapolated to its end (FlowSettings::
+    /// extrapolatedPredictor). `end`, if
     /// given, is the time the step ends at exactly (a write or end time that the step was
     /// sized to reach, so that it is not missed by a rounding of time + dt).
     void beginStep(double dt, double end = std::numeric_limits<double>::quiet_NaN());

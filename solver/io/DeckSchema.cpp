@@ -374,6 +374,12 @@ Schema makeDeckSchema() {
         withDefault("gradient_limiter", oneOf({"none", "barth_jespersen", "venkatakrishnan"}),
                     "none", "Gradient limiter."),
         withDefault("time", oneOf({"bdf1", "bdf2"}), "bdf2", "Time scheme (transient)."),
+        withDefault("time_predictor", oneOf({"extrapolated", "previous"}), "extrapolated",
+                    "BDF2: where a step's first outer iteration starts, and so where it "
+                    "evaluates the explicit parts of momentum (deferred corrections, "
+                    "convecting flux): at U and phi extrapolated linearly from the last two "
+                    "steps (second order with one outer corrector) or at the last step's, as "
+                    "pimpleFoam (first order with one outer corrector)."),
         withDefault("turbulence", oneOf({"upwind", "linear_upwind", "limited_linear", "van_leer"}),
                     "upwind",
                     "Convection scheme of the turbulence equations. Upwind by default: with "

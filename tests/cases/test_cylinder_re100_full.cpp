@@ -1,11 +1,16 @@
 // ctest-labels: slow
 // cases/cylinder-re100 as it stands (128 x 96 O-grid, dt 0.025 s, 150 s, about 6 min per
-// run on one core): the shedding of BDF2 against the literature (St within 3 % of 0.164,
-// mean Cd within 3 % of 1.35; sources in test_cylinder_re100.cpp), and BDF1 and BDF2
-// against pimpleFoam's Euler and backward on the same mesh and step (St and mean Cd within
-// 1 %). The OpenFOAM numbers are cases/cylinder-re100/openfoam-v1912.csv, measured by
-// bench/openfoam-cylinder-re100/Allrun (2026-12-18); the analysis window is t >= 70 s for
-// both, by postproc/Oscillation (`freerun shedding`).
+// run on one core) against the literature and against pimpleFoam on the same mesh, whose
+// numbers are cases/cylinder-re100/openfoam-v1912.csv (measured by
+// bench/openfoam-cylinder-re100/Allrun, 2026-12-18; analysis window t >= 70 s for both, by
+// postproc/Oscillation, i.e. `freerun shedding`):
+//  * like for like at the same step: BDF1 against Euler, and BDF2 started from the last
+//    step's fields (schemes.time_predictor: previous, as pimpleFoam) against backward: St
+//    and mean Cd within 1 %;
+//  * the case's default, BDF2 with the extrapolated predictor: St within 3 % of 0.164 and
+//    mean Cd within 3 % of 1.35 (sources in test_cylinder_re100.cpp), and St and mean Cd
+//    within 1 % of pimpleFoam backward at half the step (0.0125 s), where pimpleFoam's
+//    first-order lag of its explicit terms is half as large.
 
 #include "CaseTestSupport.hpp"
 
@@ -13,7 +18,7 @@
 
 #include <gtest/gtest.h>
 
-#include <map>
+#include <cmath>
 
 using namespace freerun;
 using namespace freerun::testing;
@@ -21,11 +26,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-postproc::Shedding runCase(const std::string& scheme) {
-    const fs::path d = scratch("cylinder-re100-full/" + scheme);
-    const auto r =
-        runFreerun("run " + caseDeck("cylinder-re100") + " --set schemes.time=" + scheme +
-                   " --set output.directory=" + d.string());
+postproc::Shedding runCase(const std::string& name, const std::string& options) {
+    const fs::path d = scratch("cylinder-re100-full/" + name);
+    const auto r = runFreerun("run " + caseDeck("cylinder-re100") + " " + options +
+                              " --set output.directory=" + d.string());
     EXPECT_EQ(r.exitCode, 0) << r.output;
     const io::CsvTable f = io::readCsv(d / "forces.csv");
     std::vector<double> t, cd, cl;
@@ -37,37 +41,44 @@ postproc::Shedding runCase(const std::string& scheme) {
     return postproc::analyseShedding(t, cl, cd, 70, 1.0, 1.0);
 }
 
-// St, mean Cd and the lift amplitude of pimpleFoam by the order of its time scheme (the
-// file's column `order`: 1 Euler, 2 backward).
-std::map<int, std::vector<double>> openfoam() {
+struct OpenFoam {
+    double St, Cd, Cl;
+};
+
+// pimpleFoam's row of the given time-scheme order (1 Euler, 2 backward) and step.
+OpenFoam openfoam(int order, double dt) {
     const io::CsvTable t = io::readCsv(fs::path(FREERUN_SOURCE_DIR) / "cases" / "cylinder-re100" /
                                        "openfoam-v1912.csv");
-    std::map<int, std::vector<double>> m;
     for (const auto& row : t.rows)
-        m[static_cast<int>(row[t.column("order")])] = {
-            row[t.column("St")], row[t.column("Cd_mean")], row[t.column("Cl_amplitude")]};
-    return m;
+        if (row[t.column("order")] == order && std::abs(row[t.column("dt")] - dt) < 1e-9)
+            return {row[t.column("St")], row[t.column("Cd_mean")], row[t.column("Cl_amplitude")]};
+    ADD_FAILURE() << "no pimpleFoam row of order " << order << " and dt " << dt;
+    return {};
+}
+
+void compare(const char* what, const postproc::Shedding& s, const OpenFoam& o) {
+    std::printf("%s: St %.5f (pimpleFoam %.5f, %+.2f %%), mean Cd %.5f (%.5f, %+.2f %%), Cl "
+                "amplitude %.5f (%.5f, %+.2f %%), %d periods\n",
+                what, s.strouhal, o.St, 100 * (s.strouhal / o.St - 1), s.drag.mean, o.Cd,
+                100 * (s.drag.mean / o.Cd - 1), s.lift.amplitude, o.Cl,
+                100 * (s.lift.amplitude / o.Cl - 1), s.lift.periods);
+    EXPECT_NEAR(s.strouhal, o.St, 0.01 * o.St) << what;
+    EXPECT_NEAR(s.drag.mean, o.Cd, 0.01 * o.Cd) << what;
 }
 
 } // namespace
 
-TEST(CylinderRe100Full, AgainstTheLiteratureAndPimpleFoam) {
-    const auto of = openfoam();
-    ASSERT_EQ(of.size(), 2u);
-    for (const auto& [scheme, ddt] :
-         {std::pair<std::string, std::string>{"bdf1", "Euler"}, {"bdf2", "backward"}}) {
-        const postproc::Shedding s = runCase(scheme);
-        const auto& o = of.at(scheme == "bdf1" ? 1 : 2);
-        std::printf("%s: St %.5f (pimpleFoam %s %.5f, %+.2f %%), mean Cd %.5f (%.5f, %+.2f %%), "
-                    "Cl amplitude %.5f (%.5f, %+.2f %%), %d periods\n",
-                    scheme.c_str(), s.strouhal, ddt.c_str(), o[0], 100 * (s.strouhal / o[0] - 1),
-                    s.drag.mean, o[1], 100 * (s.drag.mean / o[1] - 1), s.lift.amplitude, o[2],
-                    100 * (s.lift.amplitude / o[2] - 1), s.lift.periods);
-        EXPECT_NEAR(s.strouhal, o[0], 0.01 * o[0]);
-        EXPECT_NEAR(s.drag.mean, o[1], 0.01 * o[1]);
-        if (scheme == "bdf2") {
-            EXPECT_NEAR(s.strouhal, 0.164, 0.03 * 0.164);
-            EXPECT_NEAR(s.drag.mean, 1.35, 0.03 * 1.35);
-        }
-    }
+TEST(CylinderRe100Full, LikeForLikeWithPimpleFoam) {
+    compare("BDF1 vs Euler, dt 0.025 s", runCase("bdf1", "--set schemes.time=bdf1"),
+            openfoam(1, 0.025));
+    compare("BDF2 (previous predictor) vs backward, dt 0.025 s",
+            runCase("bdf2-previous", "--set schemes.time_predictor=previous"), openfoam(2, 0.025));
+}
+
+TEST(CylinderRe100Full, DefaultAgainstTheLiteratureAndPimpleFoam) {
+    const postproc::Shedding s = runCase("default", "");
+    compare("BDF2 (extrapolated predictor), dt 0.025 s, vs backward at dt 0.0125 s", s,
+            openfoam(2, 0.0125));
+    EXPECT_NEAR(s.strouhal, 0.164, 0.03 * 0.164);
+    EXPECT_NEAR(s.drag.mean, 1.35, 0.03 * 1.35);
 }

@@ -11,9 +11,13 @@
 //
 // The order comes from the differences of successive solutions on the same mesh (the
 // spatial error cancels): p = log2(|u_dt - u_dt/2| / |u_dt/2 - u_dt/4|), L2 over the cells
-// of a line probe. Measured (2026-12-18): Stokes BDF1 0.980, BDF2 2.188; vortex box fixed
-// BDF1 1.253, BDF2 2.053; adaptive BDF1 1.194, BDF2 2.104. Asserted: BDF1 >= 0.9, BDF2 >=
-// 1.8 (the issue's bounds).
+// of a line probe. Both decks run one outer corrector. Measured (2026-12-18): Stokes BDF1
+// 0.980, BDF2 2.188; vortex box fixed BDF1 1.391, BDF2 2.055; adaptive BDF1 1.167, BDF2
+// 2.105. Asserted: BDF1 >= 0.9, BDF2 >= 1.8 (the issue's bounds).
+//
+// TransientControl: adaptive steps land on every write time and the end time exactly; the
+// outer loop ends at solver.outer_tolerance (measured: 8.6 of 20 outer iterations a step
+// at 1e-5, the velocity within 3.5e-6 m/s of 20 iterations).
 
 #include "CaseTestSupport.hpp"
 
@@ -151,7 +155,70 @@ TEST(TransientOrder, VortexBoxFixedAndAdaptiveSteps) {
         const double exact = std::exp(-4 * nu * T);
         std::printf("  kinetic energy E/E0 = %.6f, exact %.6f (%+.3f %%)\n", ratio, exact,
                     100 * (ratio / exact - 1));
-        // BDF1 +0.97 %, BDF2 +0.14 % (measured)
+        // BDF1 +1.18 %, BDF2 +0.16 % (measured)
         EXPECT_NEAR(ratio / exact, 1.0, std::string(scheme) == "bdf1" ? 0.02 : 0.005);
     }
+}
+
+TEST(TransientControl, AdaptiveStepsWriteFieldsAtTheWriteTimesExactly) {
+    // write every 0.7 s with steps that follow the Courant number: the steps are sized to
+    // land on 0.7, 1.4, ... and on the end time 5 (not 4.9 + a step)
+    const fs::path d = scratch("vortex-box/write-times");
+    const auto r = runFreerun("run " + caseDeck("vortex-box") +
+                              " --set time.max_courant=0.5 --set time.step=0.01"
+                              " --set time.write_interval=0.7 --set output.directory=" +
+                              d.string());
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const std::string pvd = slurp(d / "fields.pvd");
+    std::vector<double> times;
+    for (std::size_t at = pvd.find("timestep=\""); at != std::string::npos;
+         at = pvd.find("timestep=\"", at + 1))
+        times.push_back(std::stod(pvd.substr(at + 10)));
+    ASSERT_EQ(times.size(), 8u) << pvd;
+    for (int k = 0; k < 7; ++k) EXPECT_DOUBLE_EQ(times[k], 0.7 * (k + 1)) << pvd;
+    EXPECT_DOUBLE_EQ(times[7], 5.0);
+    const io::Json s = readJson(d / "summary.json");
+    EXPECT_DOUBLE_EQ(s.at("time").asNumber(), 5.0);
+    // the step was adaptive, not the 0.01 s it started with
+    EXPECT_GT(s.at("time_step").at("max").asNumber(), 0.03);
+}
+
+TEST(TransientControl, OuterLoopEndsAtTheOuterTolerance) {
+    // up to 20 outer correctors; with outer_tolerance 1e-5 a step stops once an outer
+    // iteration starts below it, and gives the state of the fully iterated step to about
+    // that tolerance
+    auto run = [](const std::string& name, const std::string& tolerance) {
+        const fs::path d = scratch("vortex-box/outer-" + name);
+        const auto r = runFreerun("run " + caseDeck("vortex-box") +
+                                  " --set time.end=1 --set solver.outer_correctors=20"
+                                  " --set solver.outer_tolerance=" +
+                                  tolerance + " --set output.directory=" + d.string());
+        EXPECT_EQ(r.exitCode, 0) << r.output;
+        return d;
+    };
+    const fs::path loose = run("loose", "1e-5"), tight = run("tight", "1e-300");
+    const io::CsvTable a = io::readCsv(loose / "residuals.csv");
+    const io::CsvTable b = io::readCsv(tight / "residuals.csv");
+    ASSERT_EQ(a.rows.size(), b.rows.size());
+    double used = 0;
+    for (std::size_t i = 0; i < a.rows.size(); ++i) {
+        const double n = a.rows[i][a.column("outer_iterations")];
+        used += n;
+        EXPECT_LT(n, 20) << "step " << i + 1;
+        EXPECT_LT(a.rows[i][a.column("outer_residual")], 1e-5) << "step " << i + 1;
+        EXPECT_EQ(b.rows[i][b.column("outer_iterations")], 20);
+    }
+    const io::Json s = readJson(loose / "summary.json");
+    EXPECT_EQ(s.at("outer_iterations").at("steps_not_converged").asNumber(), 0);
+    std::printf("outer_tolerance 1e-5: %.2f outer iterations per step (of 20)\n",
+                used / double(a.rows.size()));
+    // the same solution, to the tolerance
+    const io::CsvTable pa = io::readCsv(loose / "lines" / "diagonal.csv");
+    const io::CsvTable pb = io::readCsv(tight / "lines" / "diagonal.csv");
+    double worst = 0;
+    for (std::size_t i = 0; i < pb.rows.size(); ++i)
+        worst =
+            std::max(worst, std::abs(pb.rows[i][pb.column("Ux")] - pa.rows[i][pa.column("Ux")]));
+    std::printf("  largest |U| difference to 20 outer iterations: %.2e m/s\n", worst);
+    EXPECT_LT(worst, 1e-4);
 }
