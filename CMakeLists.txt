@@ -10,6 +10,9 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(FREERUN_WERROR "Treat warnings as errors" OFF)
+# the tests need GoogleTest (and, for some, OpenFOAM at run time); `bash setup.sh` without a
+# mode builds only the freerun command
+option(FREERUN_BUILD_TESTS "Build the tests (GoogleTest)" ON)
 add_compile_options(-Wall -Wextra -Wpedantic)
 # GCC 12 reports false -Wrestrict on std::string concatenation (GCC bug 105329).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
@@ -19,7 +22,7 @@ if(FREERUN_WERROR)
   add_compile_options(-Werror)
 endif()
 
-# Dependencies (DESIGN.md): all from Debian packages, installed by setup.sh.
+# Dependencies (docs/architecture.md): all from Debian packages, installed by setup.sh.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(MPI REQUIRED COMPONENTS C CXX)
@@ -27,7 +30,9 @@ find_package(yaml-cpp REQUIRED)
 find_package(VTK REQUIRED COMPONENTS IOXML IOParallelXML)
 set(HDF5_PREFER_PARALLEL ON)
 find_package(HDF5 REQUIRED COMPONENTS C)
-find_package(GTest REQUIRED)
+if(FREERUN_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+endif()
 find_path(METIS_INCLUDE_DIR metis.h REQUIRED)
 find_library(METIS_LIBRARY metis REQUIRED)
 find_path(HYPRE_INCLUDE_DIR HYPRE_parcsr_ls.h PATH_SUFFIXES hypre REQUIRED)
@@ -47,4 +52,6 @@ enable_testing()
 add_subdirectory(mesh)
 add_subdirectory(solver)
 add_subdirectory(postproc)
-add_subdirectory(tests)
+if(FREERUN_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

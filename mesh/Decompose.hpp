@@ -1,5 +1,5 @@
 #pragma once
-// Domain decomposition (DESIGN.md "Parallel from the start"): a METIS k-way partition of
+// Domain decomposition (docs/architecture.md, "Core data structures"): a METIS k-way partition of
 // the cell graph, and the extraction of one rank's part with one layer of ghost cells.
 //
 // Every rank builds or reads the whole mesh (readers and generators are deterministic), rank

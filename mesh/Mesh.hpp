@@ -1,5 +1,5 @@
 #pragma once
-// The face-based polyhedral mesh (DESIGN.md "Core data structures").
+// The face-based polyhedral mesh (docs/architecture.md, "Core data structures").
 //
 // Faces are stored as a CSR list of point ids. Internal faces come first, ordered by
 // (owner, neighbour) with owner < neighbour ("upper-triangular", as OpenFOAM's polyMesh),
@@ -98,9 +98,9 @@ public:
 
     // ---- cell-to-face addressing (computeGeometry)
     // Kernels loop over faces writing one value per face, then over cells gathering their
-    // faces' values (DESIGN.md "Performance rules"): both loops thread without atomics, and
-    // each cell sums in the order of this list (increasing face id: internal faces first,
-    // then its boundary faces), whatever the number of threads.
+    // faces' values (docs/architecture.md, "Performance rules"): both loops thread without atomics,
+    // and each cell sums in the order of this list (increasing face id: internal faces first, then
+    // its boundary faces), whatever the number of threads.
     std::vector<Label> cellFaceOffsets{0}; ///< size nCells+1: cell c's faces are
                                            ///< cellFaces[cellFaceOffsets[c] .. [c+1])
     std::vector<Label> cellFaces;          ///< face ids, increasing per cell

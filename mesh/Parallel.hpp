@@ -1,5 +1,5 @@
 #pragma once
-// The distributed engine's two primitives (DESIGN.md "Core data structures"): the
+// The distributed engine's two primitives (docs/architecture.md, "Core data structures"): the
 // communicator a mesh lives on, with the global reductions every residual, force and summary
 // needs, and the halo, which refreshes the ghost cells (one layer, appended after the owned
 // cells) from the ranks that own them with non-blocking point-to-point messages.

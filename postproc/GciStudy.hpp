@@ -1,5 +1,5 @@
 #pragma once
-// A grid convergence study from the summary.json files of runs on three grids (DESIGN.md
+// A grid convergence study from the summary.json files of runs on three grids (docs/architecture.md
 // "Interfaces users touch": summary.json holds `cells` and the results), and the JSON form
 // of its result.
 

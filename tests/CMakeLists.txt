@@ -32,7 +32,7 @@ function(freerun_add_tests dir label)
     else()
       add_test(NAME ${name} COMMAND ${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
     endif()
-    # as root, Open MPI refuses to start without these (DESIGN.md dependencies)
+    # as root, Open MPI refuses to start without these (docs/architecture.md, "Dependencies")
     set_tests_properties(${name} PROPERTIES LABELS "${labels}" ENVIRONMENT
       "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
   endforeach()

@@ -1,6 +1,6 @@
 // The `freerun` command: run, check and mesh a case deck; gci of results on three grids.
-// The only place that prints to the console and chooses exit codes (DESIGN.md): 0 success,
-// 2 bad input, 3 diverged, 4 interrupted.
+// The only place that prints to the console and chooses exit codes (docs/architecture.md): 0
+// success, 2 bad input, 3 diverged, 4 interrupted.
 
 #include "CaseSetup.hpp"
 #include "GciCommand.hpp"

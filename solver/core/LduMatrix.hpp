@@ -1,5 +1,5 @@
 #pragma once
-// The face-based LDU matrix (DESIGN.md): a diagonal per cell, an upper and a lower
+// The face-based LDU matrix (docs/architecture.md): a diagonal per cell, an upper and a lower
 // coefficient per internal face (upper couples owner row to neighbour column), and a
 // source. Built by face loops; no per-cell objects. Vector equations share one set of
 // coefficients and carry a component-wise extra diagonal from boundary conditions such as

@@ -1,5 +1,5 @@
 #pragma once
-// Loop-level OpenMP threading of the kernels (DESIGN.md "Performance rules").
+// Loop-level OpenMP threading of the kernels (docs/architecture.md, "Performance rules").
 //
 // Every threaded kernel is a face loop writing one value per face and/or a cell loop that
 // gathers its faces' values through Mesh::cellFaces in increasing face order. No two

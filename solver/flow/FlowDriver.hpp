@@ -1,7 +1,7 @@
 #pragma once
 // The flow driver: one steady iteration or one time step of the flow with everything else
 // that takes part in it (turbulence now; bodies, sources and overset assembly as they
-// come), in the stages of DESIGN.md ("Flow driver in stages"):
+// come), in stages (docs/architecture.md, "Extension points"):
 //
 //   beginStep          flow, then each participant (old time levels, predictors)
 //   outer iteration    flow (momentum predictor, pressure correctors), then each

@@ -1,6 +1,6 @@
 #pragma once
-// Outputs are written to a temporary name and renamed (DESIGN.md reliability rules), so an
-// interrupted run never leaves a half-written file.
+// Outputs are written to a temporary name and renamed (docs/architecture.md, "Reliability rules"),
+// so an interrupted run never leaves a half-written file.
 
 #include <filesystem>
 #include <functional>

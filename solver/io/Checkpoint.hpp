@@ -1,6 +1,7 @@
 #pragma once
-// HDF5 checkpoint (DESIGN.md outputs, issue 3): one file, checkpoint.h5, holding everything
-// a run needs to continue exactly as the uninterrupted run would (bit-identical in serial).
+// HDF5 checkpoint (docs/architecture.md, "Reliability rules"; issue 3): one file, checkpoint.h5,
+// holding everything a run needs to continue exactly as the uninterrupted run would (bit-identical
+// in serial).
 //
 // Layout (partition-independent: every mesh dataset is indexed by global cell or face id, so
 // a file written on N ranks is the file written serially, and restarts on M ranks):

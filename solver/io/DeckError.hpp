@@ -1,6 +1,6 @@
 #pragma once
-// A user mistake in a case deck (DESIGN.md: "Error messages name the file, line, key path,
-// what was found and what was expected"). The app turns it into exit code 2.
+// A user mistake in a case deck (docs/architecture.md, "Reliability rules": "names the file, line,
+// key path, what was found and what was expected"). The app turns it into exit code 2.
 
 #include <stdexcept>
 #include <string>

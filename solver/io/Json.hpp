@@ -1,5 +1,5 @@
 #pragma once
-// A small JSON value for summary.json and similar outputs (DESIGN.md "Interfaces users
+// A small JSON value for summary.json and similar outputs (docs/architecture.md, "Interfaces users
 // touch"). Objects keep insertion order, so files read in the order they were written and
 // diff cleanly between runs. Numbers are doubles, written in shortest round-trip form
 // (parsing the text gives back the same bits); NaN and Inf have no JSON spelling and are

@@ -1,5 +1,5 @@
 #pragma once
-// ParaView output (DESIGN.md "Interfaces users touch"): time series of cell fields as
+// ParaView output (docs/architecture.md, "Interfaces users touch"): time series of cell fields as
 // `<basename>_<index>.vtu` and of boundary-face fields as `<basename>_<index>.vtp`, each
 // series listed with its times in `<basename>.pvd`. Written through VTK's XML writers
 // (binary appended data, zlib level 1 by default: small and fast), every file to a

@@ -1,6 +1,6 @@
 #pragma once
 // The body states a controller can hold (issue 5: PID on position, speed, heading, depth,
-// pitch), measured from a RigidBodyState in freerun's axes (DESIGN.md, docs/motion.md):
+// pitch), measured from a RigidBodyState in freerun's axes (docs/architecture.md, docs/motion.md):
 // earth x, y, z (z up) of the reference point; depth = -z; body-frame velocities u, v, w
 // and rates p, q, r; the ZYX angles roll, pitch (positive bow down, about body y = port)
 // and yaw (anticlockwise about z up); heading is the marine heading, clockwise from the

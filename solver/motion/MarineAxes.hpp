@@ -1,7 +1,7 @@
 #pragma once
 // Conversions from the marine (Fossen, SNAME 1950) axes used by manoeuvring coefficients —
 // earth NED (x north, y east, z down) and body FRD (x forward, y starboard, z down) — to
-// freerun's axes (DESIGN.md): earth z up, body x forward, y port, z up.
+// freerun's axes (docs/architecture.md): earth z up, body x forward, y port, z up.
 //
 // Both changes are the same proper rotation, by pi about x: T = diag(1, -1, -1) (T = T^-1),
 // so every vector (position, velocity, force, moment, angular velocity) converts as T a,

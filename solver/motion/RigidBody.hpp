@@ -107,7 +107,7 @@ private:
 /// Roll, pitch, yaw (phi, theta, psi) of the ZYX convention, R = Rz(psi) Ry(theta) Rx(phi),
 /// in radians; pitch in [-pi/2, pi/2].
 Vec3 eulerAnglesZyx(const Eigen::Quaterniond& q);
-/// The same in degrees (as reported in outputs, DESIGN.md).
+/// The same in degrees (as reported in outputs, docs/architecture.md).
 Vec3 eulerAnglesZyxDegrees(const Eigen::Quaterniond& q);
 /// The quaternion of given ZYX angles (radians).
 Eigen::Quaterniond quaternionFromEulerZyx(double roll, double pitch, double yaw);

@@ -163,8 +163,8 @@ struct BadDeck {
 
 } // namespace
 
-// DESIGN.md: bad input → a message naming file, line, key, found vs expected; exit code 2;
-// nothing written (the output folder is not even created).
+// docs/architecture.md, "Reliability rules": bad input → a message naming file, line, key, found vs
+// expected; exit code 2; nothing written (the output folder is not even created).
 TEST(ManoeuvreCli, BadDecksExitTwoWithLocationAndWriteNothing) {
     const std::string vehicle = (kCase / "vehicle.yaml").string();
     const std::vector<BadDeck> cases{

@@ -1,5 +1,5 @@
-// HDF5 checkpoint and restart through the freerun executable (DESIGN.md reliability rules:
-// "a restart from a checkpoint continues exactly as the uninterrupted run would,
+// HDF5 checkpoint and restart through the freerun executable (docs/architecture.md, "Reliability
+// rules": "a restart from a checkpoint continues exactly as the uninterrupted run would,
 // bit-identical in serial"; issue 3). Runs use one thread so that every reduction is the
 // same from run to run.
 #include "CaseTestSupport.hpp"

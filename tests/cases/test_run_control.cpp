@@ -1,5 +1,5 @@
-// Exit codes of runs that do not end normally (DESIGN.md): 3 for divergence with the last
-// good state written and the place reported, 4 for SIGTERM/SIGINT with results written.
+// Exit codes of runs that do not end normally (docs/architecture.md): 3 for divergence with the
+// last good state written and the place reported, 4 for SIGTERM/SIGINT with results written.
 #include "CaseTestSupport.hpp"
 
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
 // OpenMP threading of the kernels (issue 3): every threaded kernel gathers per cell in a
 // fixed face order, so results must be bit-identical for 1, 2 and 3 threads (restarts are
-// bit-for-bit, DESIGN.md "Reliability rules"), and equal to the plain serial face loops
+// bit-for-bit, docs/architecture.md, "Reliability rules"), and equal to the plain serial face loops
 // (scatter form, reimplemented here as the reference) to round-off.
 
 #include "mesh/generators/BoxMesh.hpp"
