@@ -2,8 +2,10 @@
 
 #include "mesh/ClosedSurface.hpp"
 #include "solver/flow/Forces.hpp"
+#include "solver/motion/Hydrostatics.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace freerun::coupling {
@@ -17,13 +19,24 @@ void converge(motion::BackwardDifferenceIntegrator& cn, const motion::Vector6& w
         if (cn.correction() < 1e-15) return;
     }
 }
+// The body's own loads for its integrator: the weight with the flow's g (one value for
+// the flow and the body; earth z up) and the applied loads.
+motion::Loads ownLoads(const BodySpec& spec, const Vec3& g) {
+    if (std::abs(g.x()) > 1e-12 * g.norm() || std::abs(g.y()) > 1e-12 * g.norm() || g.z() > 0)
+        throw std::invalid_argument("body '" + spec.name + "': gravity must point along -z");
+    motion::Loads loads;
+    if (g.norm() > 0) loads.emplace<motion::Gravity>(g.norm());
+    for (const AppliedLoad& l : spec.applied) loads.add(l.term);
+    return loads;
+}
 } // namespace
 
 BodyCoupling::BodyCoupling(flow::IncompressibleFlow& flow, mesh::RigidMeshMotion& motion,
                            BodySpec spec)
     : flow_(flow), motion_(motion), spec_(std::move(spec)), body_(spec_.mass),
-      cn_(body_, spec_.constraints, spec_.loads), relax_(body_.massMatrix(), spec_.relaxation),
-      state_(spec_.initial), statePrev_(spec_.initial), ramp_(spec_.releaseTime, spec_.rampTime) {
+      cn_(body_, spec_.constraints, ownLoads(spec_, flow.settings().gravity)),
+      relax_(body_.massMatrix(), spec_.relaxation), state_(spec_.initial),
+      statePrev_(spec_.initial), ramp_(spec_.releaseTime, spec_.rampTime) {
     if (spec_.mass.centreOfGravity.norm() > 0)
         throw std::invalid_argument("body '" + spec_.name +
                                     "': the reference point must be the centre of gravity");
@@ -92,6 +105,12 @@ motion::Vector6 BodyCoupling::loadsAt(const motion::RigidBodyState& s) {
 motion::Vector6 BodyCoupling::gravityWrench() const {
     const Vec3 W = spec_.mass.mass * flow_.settings().gravity;
     return motion::wrench(state_.rotation().transpose() * W, Vec3::Zero()); // at the CG
+}
+
+std::vector<motion::Vector6> BodyCoupling::appliedWrenches(double t) const {
+    std::vector<motion::Vector6> w;
+    for (const AppliedLoad& l : spec_.applied) w.push_back(l.term->wrench(body_, state_, t));
+    return w;
 }
 
 void BodyCoupling::beginStep(const core::TimeStep& ts) {

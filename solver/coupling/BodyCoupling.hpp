@@ -36,13 +36,20 @@ namespace freerun::coupling {
 using flow::FlowSettings;
 using motion::Vec3;
 
+struct AppliedLoad {
+    std::string name;
+    std::shared_ptr<const motion::LoadTerm> term;
+};
+
 struct BodySpec {
     std::string name = "body";
     std::vector<std::size_t> patches; ///< the body's wall patches
     motion::MassProperties mass;      ///< about the CG (centreOfGravity must be zero)
     motion::RigidBodyState initial;   ///< position: the CG in the earth frame
     motion::Constraints constraints;  ///< per DOF
-    motion::Loads loads;              ///< gravity, point forces, springs (not the fluid)
+    /// Point forces, springs and dampers (motion.csv's columns X_<name> ... N_<name>). Not
+    /// the fluid, the propulsors or the weight: the weight is m g with the flow's gravity.
+    std::vector<AppliedLoad> applied;
     RelaxationSettings relaxation;
     /// Buoyancy rho g V added analytically; needs a closed body surface. Without gravity it
     /// is zero and not needed.
@@ -81,6 +88,10 @@ public:
     const motion::Vector6& hydrodynamicWrench() const { return hydro_; }
     const motion::Vector6& propulsorWrench() const { return propulsor_; }
     motion::Vector6 gravityWrench() const;
+    /// Each applied load's wrench on state() at its time t (body frame, about the CG), in
+    /// the order of BodySpec::applied.
+    std::vector<motion::Vector6> appliedWrenches(double t) const;
+    const std::vector<AppliedLoad>& appliedLoads() const { return spec_.applied; }
     /// The generalised acceleration of the last step's end state (body frame).
     const motion::Vector6& acceleration() const { return acceleration_; }
     /// The release ramp's factor of the last step (0 while held).

@@ -1,11 +1,12 @@
 #pragma once
-// A PID controller on a body quantity driving propulsors (issue 14, seed 004 sub-project 5,
-// eqs. 36-37 and 40): at the start of every time step the controller measures the body's
-// state at the end of the last one, its PID (motion::Pid: derivative on the measurement,
-// conditional-integration anti-windup) gives the thrust demanded, and each propulsor
-// takes an equal share of it (the simplest allocation for propulsors that act alike; a
-// thrust-driven disk takes it as its thrust, an rpm-driven one the rate its thrust
-// curve's inverse gives: MomentumSource::demandThrust).
+// A PID controller on a body quantity (issue 14, seed 004 sub-project 5, eqs. 36-37 and
+// 40): at the start of every time step the controller measures the body's state at the end
+// of the last one, and its PID (motion::Pid: derivative on the measurement,
+// conditional-integration anti-windup) gives the generalised force it demands in its DOF
+// (a thrust along body x for surge; a yaw moment for a heading controller).
+// PropulsorAllocation shares the demands among the propulsors (a thrust-driven disk takes
+// its share as its thrust, an rpm-driven one the rate its thrust curve's inverse gives:
+// MomentumSource::demandThrust).
 
 #include "solver/coupling/BodyCoupling.hpp"
 #include "solver/motion/BodyQuantity.hpp"
@@ -22,23 +23,24 @@ struct ControllerSpec {
     double setpoint = 0; ///< in the quantity's SI unit (rad for angles)
     motion::PidSettings pid;
     /// Seed 004 eq. 40: T = F_drag + PID, the feed-forward F_drag the fluid's force against
-    /// the body's x axis at the end of the last step (minus X_fluid).
+    /// the body's x axis at the end of the last step (minus X_fluid); in another DOF minus
+    /// the fluid's load in it.
     bool dragFeedforward = false;
+    /// The generalised force demanded: X, Y, Z (N) or K, M, N (N m), body axes, about the CG.
+    motion::Dof dof = motion::Dof::surge;
 };
 
 class PropulsorController : public flow::StepParticipant {
 public:
-    /// Throws std::invalid_argument if a propulsor takes no thrust demand (the reason
-    /// named) or there is none. The body and propulsors must outlive this.
-    PropulsorController(ControllerSpec spec, const BodyCoupling& body,
-                        std::vector<sources::MomentumSource*> propulsors);
+    /// The body must outlive this.
+    PropulsorController(ControllerSpec spec, const BodyCoupling& body);
 
     void beginStep(const core::TimeStep& ts) override;
 
     const std::string& name() const { return spec_.name; }
     const ControllerSpec& spec() const { return spec_; }
     double measurement() const { return measurement_; }
-    double output() const { return output_; } ///< thrust demanded in all, N
+    double output() const { return output_; } ///< force (N) or moment (N m) demanded
     const motion::Pid& pid() const { return pid_; }
     /// Everything a restart needs, as numbers (the PID's integral and memory, the output).
     std::vector<double> checkpointState() const;
@@ -47,10 +49,8 @@ public:
 private:
     ControllerSpec spec_;
     const BodyCoupling& body_;
-    std::vector<sources::MomentumSource*> propulsors_;
     motion::Pid pid_;
     double measurement_ = 0, output_ = 0;
-    void demand(double T);
 };
 
 } // namespace freerun::coupling

@@ -277,6 +277,18 @@ void checkBodies(const DeckNode& root) {
             throw m.error("neither or both of a sinusoid and a table",
                           "either amplitude and frequency, or table");
     }
+    // a point force is constant or a table; each load has its own name
+    const DeckNode loads = b["loads"];
+    for (std::size_t i = 0; i < loads.size(); ++i) {
+        const DeckNode l = loads.at(i);
+        if (l["type"].string() == "point_force" && l.has("force") == l.has("table"))
+            throw l.error(l.has("force") ? "both force and table" : "neither force nor table",
+                          "force (a constant, N) or table (a CSV file of time, fx, fy, fz)");
+        for (std::size_t j = 0; j < i; ++j)
+            if (loads.at(j)["name"].string() == l["name"].string())
+                throw l["name"].error("a second load named '" + l["name"].string() + "'",
+                                      "a name of its own");
+    }
 }
 
 bool hasFreeSurface(const DeckNode& fluid) {
@@ -879,6 +891,39 @@ Schema makeDeckSchema() {
         dofMotions.push_back(
             optional(dof, prescribedDof, "not prescribed", std::string(what) + ": its motion."));
     }
+    // loads on the body besides the fluid, its propulsors and its weight (solver/motion)
+    const Schema bodyLoad = variantOf({
+        {"point_force",
+         "A force at a point of the body, fixed in the earth frame (a tow line) or turning "
+         "with the body (a thruster outside the mesh).",
+         {
+             required("name", text(), "Name in motion.csv's external loads."),
+             optional("force", vec3("N"), "a table", "Constant force."),
+             optional("table", text(), "a constant force",
+                      "CSV file (relative to the deck) with columns time (s), fx, fy, fz (N), "
+                      "linearly interpolated, held beyond its ends."),
+             withDefault("frame", oneOf({"body", "earth"}), "body",
+                         "Axes of the force: body (turns with it) or earth."),
+             optional("point", vec3("m"), "the centre of gravity",
+                      "Point of application in the mesh as built (it moves with the body)."),
+         }},
+        {"spring_damper",
+         "Linear springs and dampers per DOF (a soft mooring, a captive rig, an "
+         "oscillator): tau_i = -k_i (eta_i - eta0_i) - c_i nu_i, the translational springs "
+         "on the CG's earth position, the rotational ones on the roll, pitch, yaw angles, the "
+         "dampers on the body-axes velocities (docs/motion.md).",
+         {
+             required("name", text(), "Name in motion.csv's external loads."),
+             withDefault("stiffness", numberList(6, "N/m, N m/rad"), "[0, 0, 0, 0, 0, 0]",
+                         "k for x, y, z (N/m) and roll, pitch, yaw (N m/rad)."),
+             withDefault("damping", numberList(6, "N s/m, N m s/rad"), "[0, 0, 0, 0, 0, 0]",
+                         "c for u, v, w (N s/m) and p, q, r (N m s/rad)."),
+             optional("equilibrium_position", vec3("m"), "the initial centre of gravity",
+                      "eta0 of x, y, z: the earth position of the CG at rest."),
+             optional("equilibrium_orientation", vec3("deg"), "the initial orientation",
+                      "eta0 of roll, pitch, yaw."),
+         }},
+    });
     const Schema body = mapOf({
         required("name", text(), "Name in motion.csv and summary.json."),
         required("patches", listOf(text()).minItems(1),
@@ -901,6 +946,9 @@ Schema makeDeckSchema() {
                 "Each DOF free, fixed (held at zero velocity) or prescribed (its velocity from "
                 "`prescribed`)."),
         section("prescribed", mapOf(dofMotions), "Motion of the prescribed DOFs."),
+        section("loads", listOf(bodyLoad),
+                "Point forces, springs and dampers on the body (its weight, buoyancy, fluid "
+                "loads and propulsors come by themselves)."),
         section("release",
                 mapOf({
                     withDefault("time", number("s").ge(0), "0",
@@ -930,18 +978,32 @@ Schema makeDeckSchema() {
                  "Body quantity held: x, y, z, depth (m, earth frame); u, v, w, speed (m/s, body "
                  "axes); p, q, r (deg/s); roll, pitch, yaw, heading (deg) (docs/motion.md)."),
         required("setpoint", number(), "Its target, in the quantity's unit."),
-        withDefault("kp", number().ge(0), "0", "Proportional gain, N per unit of the quantity."),
-        withDefault("ki", number().ge(0), "0", "Integral gain, N per unit and second."),
+        withDefault("dof", oneOf({"surge", "sway", "heave", "roll", "pitch", "yaw"}), "surge",
+                    "The generalised force it demands of the propulsors, body axes about the CG: "
+                    "X, Y, Z (N) for surge, sway, heave; K, M, N (N m) for roll, pitch, yaw."),
+        withDefault("kp", number().ge(0), "0",
+                    "Proportional gain, N (N m for a rotational dof) per unit of the quantity."),
+        withDefault("ki", number().ge(0), "0", "Integral gain, N (N m) per unit and second."),
         withDefault("kd", number().ge(0), "0",
-                    "Derivative gain (on the measurement), N s per unit."),
+                    "Derivative gain (on the measurement), N s (N m s) per unit."),
         withDefault("drag_feedforward", boolean(), "false",
-                    "Add the drag (minus the fluid's force along body x at the end of the last "
-                    "step) to the thrust demanded (seed 004 eq. 40)."),
-        optional("output_min", number("N"), "no lower limit", "Smallest thrust demanded in all."),
-        optional("output_max", number("N"), "no upper limit", "Largest thrust demanded in all."),
+                    "Add the drag (minus the fluid's load in the dof at the end of the last "
+                    "step; for surge the fluid's force along body x) to the demand (seed 004 "
+                    "eq. 40)."),
+        optional("output_min", number("N or N m"), "no lower limit", "Smallest demand."),
+        optional("output_max", number("N or N m"), "no upper limit", "Largest demand."),
         required("propulsors", listOf(text()).minItems(1),
-                 "Actuator disks (mode thrust or thrust_curve) on the body that share the thrust "
-                 "demanded equally."),
+                 "Actuator disks (mode thrust or thrust_curve) on the body that meet the demand; "
+                 "the propulsors of all controllers are allocated together (thrust_allocation): "
+                 "coaxial ones of equal weight share a thrust equally."),
+    });
+
+    const Schema allocated = mapOf({
+        withDefault("weight", number().gt(0), "1",
+                    "W_ii of the least-norm allocation: a larger weight makes it work less."),
+        optional("min_thrust", number("N"), "no lower limit",
+                 "Smallest thrust (negative: reverse)."),
+        optional("max_thrust", number("N"), "no upper limit", "Largest thrust."),
     });
 
     const Schema force = mapOf({
@@ -1014,6 +1076,12 @@ Schema makeDeckSchema() {
                      section("controllers", listOf(controller),
                              "Controllers of the body's motion driving its propulsors "
                              "(seed 004 sub-project 5; docs/coupling.md)."),
+                     section("thrust_allocation", dictOf("propulsor", allocated),
+                             "How the controllers' propulsors share their demands: the "
+                             "weighted least-norm thrusts that give the demanded forces and "
+                             "moments, within each propulsor's limits (Fossen 2011 §12.3; "
+                             "docs/coupling.md). A propulsor not listed has weight 1 and no "
+                             "limits."),
                      section("forces", listOf(force), "Force groups reported in outputs."),
                      section("output", output, "What is written, where."),
                  })

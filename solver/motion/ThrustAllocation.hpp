@@ -15,6 +15,7 @@
 
 #include "solver/motion/Types.hpp"
 
+#include <array>
 #include <vector>
 
 namespace freerun::motion {
@@ -29,17 +30,22 @@ struct Thruster {
 
 struct AllocationResult {
     Eigen::VectorXd thrust;      ///< N, one per thruster
-    Vector6 achieved;            ///< B f
+    Vector6 achieved;            ///< B f (all six rows)
     std::vector<bool> saturated; ///< at a limit
-    bool exact = false;          ///< achieved == demanded (to 1e-9 relative)
+    bool exact = false;          ///< achieved == demanded in the controlled rows (1e-9)
     int iterations = 0;          ///< redistribution passes
 };
 
 class ThrustAllocation {
 public:
     /// Throws MotionError for no thrusters, a zero direction, minThrust >= maxThrust or a
-    /// weight <= 0.
-    explicit ThrustAllocation(std::vector<Thruster> thrusters);
+    /// weight <= 0. `controlled`: the DOFs (X Y Z K M N) whose generalised force is
+    /// demanded; the others are left to what the thrusts give (a surge controller with
+    /// thrusters off the axis: only X is allocated, not a zero yaw moment as well). B f =
+    /// tau is then solved in the controlled rows only.
+    explicit ThrustAllocation(std::vector<Thruster> thrusters,
+                              std::array<bool, 6> controlled = {true, true, true, true, true,
+                                                                true});
 
     const std::vector<Thruster>& thrusters() const { return thrusters_; }
     /// B (6 x N).
@@ -51,7 +57,9 @@ public:
 
 private:
     std::vector<Thruster> thrusters_;
+    std::array<bool, 6> controlled_;
     Eigen::Matrix<double, 6, Eigen::Dynamic> b_;
+    Eigen::MatrixXd bc_; ///< the controlled rows of b_
     int rank_ = 0;
 };
 

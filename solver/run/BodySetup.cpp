@@ -5,6 +5,8 @@
 #include "solver/io/Csv.hpp"
 #include "solver/motion/Hydrostatics.hpp"
 #include "solver/motion/Interpolation.hpp"
+#include "solver/motion/PointForce.hpp"
+#include "solver/motion/SpringDamper.hpp"
 
 #include <cmath>
 #include <iomanip>
@@ -28,38 +30,106 @@ void prescribeSinusoid(motion::Constraints& k, motion::Dof d, double A, double f
         [=](double t) { return -A * w * w * std::sin(w * t + phase); });
 }
 
-void prescribeTable(const io::Deck& deck, const DeckNode& node, motion::Constraints& k,
-                    motion::Dof d, double scale) {
+// A CSV table of `columns` against strictly increasing time, at least two rows.
+struct TimeTable {
+    std::vector<double> times;
+    std::vector<std::vector<double>> values; ///< per row, one per column
+};
+
+TimeTable readTimeTable(const io::Deck& deck, const DeckNode& node,
+                        const std::vector<std::string>& columns) {
+    std::string wanted = "time (s)";
+    for (const auto& c : columns) wanted += ", " + c;
     const auto file = deck.resolve(node.string());
     io::CsvTable t;
     try {
         t = io::readCsv(file);
     } catch (const io::CsvError& e) {
         throw node.error(std::string("a table that cannot be read: ") + e.what(),
-                         "a CSV file with columns time, velocity");
+                         "a CSV file with columns " + wanted);
     }
-    std::size_t it = 0, iv = 0;
+    std::vector<std::size_t> at;
     try {
-        it = t.column("time");
-        iv = t.column("velocity");
+        at.push_back(t.column("time"));
+        for (const auto& c : columns) at.push_back(t.column(c));
     } catch (const std::exception&) {
-        throw node.error("a table without the columns time and velocity",
-                         "a CSV file with columns time (s), velocity");
+        throw node.error("a table without the columns " + wanted,
+                         "a CSV file with columns " + wanted);
     }
-    std::vector<double> times, values;
+    TimeTable out;
     for (const auto& row : t.rows) {
-        if (!times.empty() && !(row[it] > times.back()))
-            throw node.error("times that do not increase (" + std::to_string(row[it]) + " after " +
-                                 std::to_string(times.back()) + ")",
+        const double time = row[at[0]];
+        if (!out.times.empty() && !(time > out.times.back()))
+            throw node.error("times that do not increase (" + std::to_string(time) + " after " +
+                                 std::to_string(out.times.back()) + ")",
                              "strictly increasing times");
-        times.push_back(row[it]);
-        values.push_back(scale * row[iv]);
+        out.times.push_back(time);
+        std::vector<double> v;
+        for (std::size_t j = 1; j < at.size(); ++j) v.push_back(row[at[j]]);
+        out.values.push_back(std::move(v));
     }
-    if (times.size() < 2) throw node.error("fewer than 2 rows", "at least 2 rows");
-    k.prescribe(d, [times, values](double x) {
+    if (out.times.size() < 2) throw node.error("fewer than 2 rows", "at least 2 rows");
+    return out;
+}
+
+void prescribeTable(const io::Deck& deck, const DeckNode& node, motion::Constraints& k,
+                    motion::Dof d, double scale) {
+    const TimeTable t = readTimeTable(deck, node, {"velocity"});
+    std::vector<double> values;
+    for (const auto& v : t.values) values.push_back(scale * v[0]);
+    k.prescribe(d, [times = t.times, values](double x) {
         const auto [j, w] = motion::locateInterval(times, x);
         return (1 - w) * values[j] + w * values[j + 1];
     });
+}
+
+// The deck's bodies[i].loads: point forces (their points from the mesh as built into body
+// axes about the CG) and springs and dampers (their equilibrium by default the initial pose)
+std::vector<coupling::AppliedLoad> appliedLoads(const io::Deck& deck, const DeckNode& b,
+                                                const motion::RigidBodyState& initial) {
+    std::vector<coupling::AppliedLoad> out;
+    const DeckNode loads = b["loads"];
+    for (std::size_t i = 0; i < loads.size(); ++i) {
+        const DeckNode l = loads.at(i);
+        coupling::AppliedLoad a;
+        a.name = l["name"].string();
+        if (l["type"].string() == "point_force") {
+            const auto frame = l["frame"].string() == "earth" ? motion::ForceFrame::earth
+                                                              : motion::ForceFrame::body;
+            const Vec3 X = l.has("point") ? l["point"].vec3() : initial.position;
+            const Vec3 r = initial.rotation().transpose() * (X - initial.position);
+            if (l.has("force")) {
+                a.term = std::make_shared<const motion::PointForce>(
+                    motion::PointForce::constant(l["force"].vec3(), frame, r));
+            } else {
+                const TimeTable t = readTimeTable(deck, l["table"], {"fx", "fy", "fz"});
+                std::vector<Vec3> f;
+                for (const auto& v : t.values) f.emplace_back(v[0], v[1], v[2]);
+                a.term = std::make_shared<const motion::PointForce>(
+                    motion::PointForce::table(motion::LinearTable(t.times, f), frame, r));
+            }
+        } else {
+            const auto k = l["stiffness"].numbers(), c = l["damping"].numbers();
+            motion::Vector6 K, C, eta0;
+            for (int j = 0; j < 6; ++j) {
+                K[j] = k[j];
+                C[j] = c[j];
+                if (K[j] < 0)
+                    throw l["stiffness"].error("a negative stiffness", "k >= 0 for every DOF");
+                if (C[j] < 0)
+                    throw l["damping"].error("a negative damping", "c >= 0 for every DOF");
+            }
+            const Vec3 x0 =
+                l.has("equilibrium_position") ? l["equilibrium_position"].vec3() : initial.position;
+            const Vec3 e0 = l.has("equilibrium_orientation")
+                                ? Vec3(l["equilibrium_orientation"].vec3() * kDeg)
+                                : motion::eulerAnglesZyx(initial.attitude);
+            eta0 << x0, e0;
+            a.term = std::make_shared<const motion::SpringDamper>(K, C, eta0);
+        }
+        out.push_back(std::move(a));
+    }
+    return out;
 }
 
 } // namespace
@@ -71,6 +141,9 @@ void setupBodies(const io::Deck& deck, CaseSetup& c) {
         if (root["controllers"].size() > 0)
             throw root["controllers"].error("a controller without a body",
                                             "a body in `bodies` whose motion it controls");
+        if (!root["thrust_allocation"].keys().empty())
+            throw root["thrust_allocation"].error("a thrust allocation without a body",
+                                                  "controllers of a body and their propulsors");
         return;
     }
     const mesh::Mesh& m = *c.mesh;
@@ -132,8 +205,8 @@ void setupBodies(const io::Deck& deck, CaseSetup& c) {
                 prescribeSinusoid(spec.constraints, dof, unit * pm["amplitude"].number(),
                                   pm["frequency"].number(), pm["phase"].number() * kDeg);
         }
+        spec.applied = appliedLoads(deck, b, spec.initial);
         if (g.norm() > 0) {
-            spec.loads.emplace<motion::Gravity>(g.norm()); // the flow's g, one value
             const mesh::ClosedSurface cs = mesh::closedSurface(m, spec.patches);
             if (!cs.closed)
                 throw b["patches"].error("patches that do not close (" + cs.problem +
@@ -173,6 +246,12 @@ void setupBodies(const io::Deck& deck, CaseSetup& c) {
         ctl.spec.pid.ki = k["ki"].number() * per;
         ctl.spec.pid.kd = k["kd"].number() * per;
         ctl.spec.dragFeedforward = k["drag_feedforward"].flag();
+        for (int d = 0; d < 6; ++d)
+            if (k["dof"].string() == kDofNames[d]) ctl.spec.dof = static_cast<motion::Dof>(d);
+        for (std::size_t j = 0; j < i; ++j)
+            if (ctrls.at(j)["dof"].string() == k["dof"].string())
+                throw k["dof"].error("a second controller on " + k["dof"].string(),
+                                     "one controller per DOF (the allocation meets each demand)");
         if (k.has("output_min")) ctl.spec.pid.outputMin = k["output_min"].number();
         if (k.has("output_max")) ctl.spec.pid.outputMax = k["output_max"].number();
         if (!(ctl.spec.pid.outputMin < ctl.spec.pid.outputMax))
@@ -189,8 +268,26 @@ void setupBodies(const io::Deck& deck, CaseSetup& c) {
                 throw k["propulsors"].error("propulsor '" + pn + "': " + why,
                                             "a disk of mode thrust or thrust_curve");
             ctl.propulsors.push_back(found);
+            bool listed = false;
+            for (const auto& a : c.allocation) listed = listed || a.source == found;
+            if (!listed) c.allocation.push_back({found});
         }
         c.controllers.push_back(std::move(ctl));
+    }
+    // the weights and limits of the allocation
+    const DeckNode alloc = root["thrust_allocation"];
+    for (const auto& name : alloc.keys()) {
+        const DeckNode a = alloc[name];
+        CaseSetup::Allocated* entry = nullptr;
+        for (auto& e : c.allocation)
+            if (c.sources[e.source]->name() == name) entry = &e;
+        if (!entry)
+            throw a.error("propulsor '" + name + "'", "a propulsor of one of the controllers");
+        entry->weight = a["weight"].number();
+        if (a.has("min_thrust")) entry->minThrust = a["min_thrust"].number();
+        if (a.has("max_thrust")) entry->maxThrust = a["max_thrust"].number();
+        if (!(entry->minThrust < entry->maxThrust))
+            throw a.error("min_thrust >= max_thrust", "min_thrust < max_thrust (N)");
     }
 
     // the body carries the mesh, so every propulsor in it rides on the body
@@ -231,6 +328,10 @@ std::string describeBodies(const CaseSetup& c) {
                 << (mode == motion::DofMode::free    ? "free"
                     : mode == motion::DofMode::fixed ? "fixed"
                                                      : "prescribed");
+        }
+        if (!b.applied.empty()) {
+            out << "; loads";
+            for (const auto& l : b.applied) out << " " << l.name;
         }
         out << "; released at " << b.releaseTime << " s, ramp " << b.rampTime << " s\n";
     }

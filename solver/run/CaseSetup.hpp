@@ -18,6 +18,7 @@
 #include "solver/turbulence/TurbulenceModel.hpp"
 
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -57,6 +58,15 @@ struct CaseSetup {
         std::vector<std::size_t> propulsors;
     };
     std::vector<Controller> controllers;
+    /// The propulsors of all controllers (indices into sources, in order of first mention)
+    /// with their weights and limits (deck thrust_allocation).
+    struct Allocated {
+        std::size_t source = 0;
+        double weight = 1;
+        double minThrust = -std::numeric_limits<double>::infinity(); ///< N
+        double maxThrust = std::numeric_limits<double>::infinity();  ///< N
+    };
+    std::vector<Allocated> allocation;
     /// RANS closure (model "none": laminar) and what each patch is for it.
     turbulence::TurbulenceSettings turbulence;
     std::vector<turbulence::PatchRole> turbulenceRoles;

@@ -5,6 +5,7 @@
 
 #include "solver/core/Sampling.hpp"
 #include "solver/coupling/BodyCoupling.hpp"
+#include "solver/coupling/PropulsorAllocation.hpp"
 #include "solver/coupling/PropulsorController.hpp"
 #include "solver/flow/FlowDriver.hpp"
 #include "solver/io/AtomicFile.hpp"
@@ -208,15 +209,20 @@ void trimHistory(const fs::path& file, double last) {
 
 // The columns of motion.csv (Outputs::motionRow).
 std::vector<std::string>
-motionColumns(const std::vector<std::unique_ptr<coupling::PropulsorController>>& controllers) {
+motionColumns(const coupling::BodyCoupling& body,
+              const std::vector<std::unique_ptr<coupling::PropulsorController>>& controllers) {
     std::vector<std::string> c{"time", "x",  "y",  "z",  "roll", "pitch", "yaw", "qw",
                                "qx",   "qy", "qz", "u",  "v",    "w",     "p",   "q",
                                "r",    "du", "dv", "dw", "dp",   "dq",    "dr"};
     for (const char* part : {"fluid", "propulsor"})
         for (const char* k : {"X", "Y", "Z", "K", "M", "N"})
             c.push_back(std::string(k) + "_" + part);
-    c.insert(c.end(), {"X_gravity", "Y_gravity", "Z_gravity", "ramp", "outer_iterations",
-                       "coupling_residual", "relaxation_factor"});
+    c.insert(c.end(), {"X_gravity", "Y_gravity", "Z_gravity"});
+    // each applied load (point force, spring and damper) by its name
+    for (const auto& l : body.appliedLoads())
+        for (const char* k : {"X", "Y", "Z", "K", "M", "N"})
+            c.push_back(std::string(k) + "_" + l.name);
+    c.insert(c.end(), {"ramp", "outer_iterations", "coupling_residual", "relaxation_factor"});
     // each controller: its set point and measurement (SI: m, m/s, rad, rad/s), the thrust
     // it demanded in all (N) and its integral
     for (const auto& k : controllers)
@@ -253,7 +259,7 @@ public:
         }
         if (body_)
             motion_ = std::make_unique<io::CsvWriter>(c.outputDirectory / "motion.csv",
-                                                      motionColumns(*controllers_), mode);
+                                                      motionColumns(*body_, *controllers_), mode);
         std::vector<std::string> rc{c.transient ? "step" : "iteration"};
         if (c.transient) rc.push_back("time");
         rc.insert(rc.end(), {"Ux", "Uy", "Uz", "p"});
@@ -326,7 +332,7 @@ public:
     /// One row of motion.csv: the body's pose (Euler angles in degrees, ZYX), velocities and
     /// accelerations in body axes (m/s, deg/s; m/s^2, deg/s^2), the loads on it in body axes
     /// about the CG (N, N m): the fluid's (ramped, with the buoyancy), the propulsors'
-    /// reactions and the weight, and the coupling's numbers.
+    /// reactions, the weight and each applied load, and the coupling's numbers.
     void motionRow(double t, const flow::StepResult* step) {
         const auto& b = *body_;
         const auto& s = b.state();
@@ -343,6 +349,8 @@ public:
             for (int i = 0; i < 6; ++i) row.push_back(w[i]);
         const motion::Vector6 g = b.gravityWrench();
         for (int i = 0; i < 3; ++i) row.push_back(g[i]);
+        for (const motion::Vector6& w : b.appliedWrenches(t))
+            for (int i = 0; i < 6; ++i) row.push_back(w[i]);
         row.insert(row.end(), {b.rampFactor(), double(step ? step->outerIterations : 0),
                                b.iterations() > 0 ? b.residual() : 0.0,
                                b.iterations() > 0 ? b.relaxationFactor() : 0.0});
@@ -624,16 +632,23 @@ RunResult runCase(const io::Deck& deck, CaseSetup& c, int threads, std::ostream&
         body = std::make_unique<coupling::BodyCoupling>(*fl, *meshMotion, c.bodies.front());
         for (const auto& src : c.sources)
             if (src->ridesOnBody()) body->addPropulsor(*src);
-        for (const auto& k : c.controllers) {
-            std::vector<sources::MomentumSource*> ps;
-            for (std::size_t i : k.propulsors) ps.push_back(c.sources[i].get());
-            controllers.push_back(
-                std::make_unique<coupling::PropulsorController>(k.spec, *body, ps));
-        }
+        for (const auto& k : c.controllers)
+            controllers.push_back(std::make_unique<coupling::PropulsorController>(k.spec, *body));
     }
     RunLoopState loop;
     if (restart)
         loop = applyCheckpoint(*restart, *fl, tm.get(), &c.sources, body.get(), &controllers);
+    // the controllers' demands shared by their propulsors: from their present outputs (0, or
+    // the checkpoint's) on
+    std::optional<coupling::PropulsorAllocation> allocation;
+    if (!controllers.empty()) {
+        std::vector<const coupling::PropulsorController*> ks;
+        for (const auto& k : controllers) ks.push_back(k.get());
+        std::vector<coupling::AllocatedPropulsor> ps;
+        for (const auto& a : c.allocation)
+            ps.push_back({c.sources[a.source].get(), a.weight, a.minThrust, a.maxThrust});
+        allocation.emplace(c.bodies.front().initial, coupling::PropulsorAllocation::of(ks), ps);
+    }
     if (restart && fl->lastStep() < 0) { // a checkpoint from before adaptive steps
         flow::FlowState st = fl->state();
         st.lastStep = c.time.step;
@@ -647,9 +662,10 @@ RunResult runCase(const io::Deck& deck, CaseSetup& c, int threads, std::ostream&
 
     // the flow and what takes part in its iterations and steps
     flow::FlowDriver driver(*fl);
-    // the controllers first (their demands hold for the step), then the body: the mesh
-    // moves before anything reads it
+    // the controllers and their allocation first (their demands hold for the step), then
+    // the body: the mesh moves before anything reads it
     for (const auto& k : controllers) driver.add(*k);
+    if (allocation) driver.add(*allocation);
     if (body) driver.add(*body);
     std::optional<TurbulenceStage> turbulenceStage;
     if (tm) {

@@ -235,7 +235,8 @@ public:
                 why = "a thrust polynomial of degree above 2 has no inverse here";
                 return false;
             }
-            const motion::ThrustBranch b{c.size() > 2 ? c[2] : 0.0, c.size() > 1 ? c[1] : 0.0, c[0]};
+            const motion::ThrustBranch b{c.size() > 2 ? c[2] : 0.0, c.size() > 1 ? c[1] : 0.0,
+                                         c[0]};
             try {
                 givenRpm = motion::ThrustCurve(b, b).rate(T);
             } catch (const motion::MotionError& e) {
@@ -253,6 +254,13 @@ public:
     // The body carries the disk: its centre, axis and the directions of its cells' forces
     // turn and move with the mesh (the weights stay: the cells are the same), and the inflow
     // of J is the fluid's velocity relative to the disk's.
+    bool thrustLine(Vec3& point, Vec3& direction) const override {
+        const DiskGeometry& g = placed_ ? g0_ : g_; // as built
+        point = g.centre;
+        direction = g.direction;
+        return true;
+    }
+
     void moveWith(const flow::MeshKinematics& k) override {
         if (!placed_) {
             g0_ = g_;

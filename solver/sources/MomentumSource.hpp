@@ -72,6 +72,14 @@ public:
         why = std::string("a ") + type() + " takes no thrust demand";
         return false;
     }
+    /// A propulsor's line of thrust in the mesh as built: the point it pushes at and the unit
+    /// direction of its thrust on the vehicle (for thrust allocation). False for a source
+    /// without one.
+    virtual bool thrustLine(Vec3& point, Vec3& direction) const {
+        (void)point;
+        (void)direction;
+        return false;
+    }
     /// One line for `freerun check`: the cells it acts on and its settings (may be empty).
     virtual std::string describe() const { return {}; }
     /// Whether it adds to the turbulence equations (none does yet), and what: to the

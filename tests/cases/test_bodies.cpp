@@ -154,6 +154,22 @@ TEST(Bodies, BadInput) {
         {"prescribed",
          with("    inertia:", "    dof: {surge: prescribed}\n    inertia:"),
          {"bodies.0.dof.surge", "prescribed without its motion"}},
+        {"force_and_table",
+         good + "    loads:\n      - {type: point_force, name: tow, force: [1, 0, 0], "
+                "table: tow.csv}\n",
+         {"bodies.0.loads.0", "both force and table"}},
+        {"table_missing",
+         good + "    loads:\n      - {type: point_force, name: tow, table: missing.csv}\n",
+         {"bodies.0.loads.0.table", "cannot be read"}},
+        {"negative_spring",
+         good + "    loads:\n      - {type: spring_damper, name: s, stiffness: [1, 1, -1, 0, 0, "
+                "0]}\n",
+         {"bodies.0.loads.0.stiffness", "negative stiffness"}},
+        {"allocation_unknown",
+         good + "thrust_allocation:\n  thruster: {weight: 2}\n",
+         {"thrust_allocation.thruster", "propulsor 'thruster'",
+          "a propulsor of one of the "
+          "controllers"}},
         {"two",
          good + "  - {name: b, patches: [hull], mass: 1, centre_of_gravity: [0, 0, 0], "
                 "inertia: [1, 1, 1, 0, 0, 0]}\n",
@@ -214,6 +230,117 @@ TEST(Bodies, CoastingCylinderRestartsBitIdenticallyAndAgreesOnTwoRanks) {
     EXPECT_GT(u1, 0.2 * u0);
     EXPECT_GT(m1.rows.back()[ix], 0.02);
     EXPECT_LT(du, 1e-8 * u0);
+}
+
+namespace {
+// the coasting cylinder's deck, open at its ends, ten times heavier, at rest, all DOFs free
+std::string loadedDeck() {
+    std::string d = kCoasting;
+    for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
+             {"  inlet: {type: velocity_inlet, velocity: [0, 0, 0]}",
+              "  inlet: {type: pressure_outlet}"},
+             {"  outlet: {type: velocity_inlet, velocity: [0, 0, 0]}",
+              "  outlet: {type: pressure_outlet}"},
+             {"end: 0.5}", "end: 4}"},
+             {"mass: 0.0785\n", "mass: 0.785398\n"},
+             {"inertia: [0.005, 0.005, 0.005, 0, 0, 0]", "inertia: [0.05, 0.05, 0.05, 0, 0, 0]"},
+             {"    velocity: [0.1, 0, 0]\n    dof: {heave: fixed, roll: fixed, pitch: fixed}\n",
+              ""}})
+        d = replaceFirst(d, from, to);
+    return d;
+}
+
+} // namespace
+
+// Loads in the deck (issue 14): the coasting cylinder's mesh, gravity off, m/(rho V) = 10.
+//  (a) Surge only, on a spring and damper (k = 8.52 N/m, c = 0.05 N s/m) from its
+//      equilibrium at 0.05 m/s: motion.csv's X_mooring is -k (x - x0) - c u in every row,
+//      and the period is 2 pi sqrt((m + C_a rho V)/k) within 1.5 %, C_a the oscillating
+//      cylinder's of Stokes (1851) and Wang (1968), C_a = 1 + 4 (pi beta)^-1/2 +
+//      (pi beta)^-3/2 with beta = D^2/(nu T) (Sarpkaya 1986, J. Fluid Mech. 165: its C_m
+//      minus the Froude-Krylov 1): beta = 49, C_a = 1.32 here (against the potential-flow
+//      C_a = 1 the measured period is 2.3 % longer). Measured: period 2.0466 s, +0.82 % (the Stokes
+//      layer, delta = 0.08 m, spans three cells); the column to 0 N.
+//  (b) Yaw only, a body-axes force of 0.02 N along y at 0.5 m ahead of the CG (a yaw moment
+//      of 0.01 N m) and an earth-axes tow of 0.01 N along x at the CG: their columns are the
+//      analytic wrenches in body axes at the row's yaw (the tow turns against the body), to
+//      round-off, and the body turns by less than the rigid body alone would (1.432 deg)
+//      and more than 90 % of that (the viscous torque; measured 1.3638 deg).
+TEST(Bodies, SpringDamperAndPointForcesFromTheDeck) {
+    const double m = 0.785398, rhoV = 0.0785398, k = 8.52, c = 0.05, u0 = 0.05;
+    {
+        const fs::path deck = writeDeck(
+            "spring", loadedDeck() +
+                          "    velocity: [0.05, 0, 0]\n"
+                          "    dof: {sway: fixed, heave: fixed, roll: fixed, pitch: fixed, yaw: "
+                          "fixed}\n"
+                          "    loads:\n"
+                          "      - {type: spring_damper, name: mooring, stiffness: [8.52, 0, 0, "
+                          "0, 0, 0], damping: [0.05, 0, 0, 0, 0, 0]}\n");
+        const auto r = runFreerun("run " + deck.string() + " --threads 1");
+        ASSERT_EQ(r.exitCode, 0) << r.output;
+        const auto t = freerun::io::readCsv(deck.parent_path() / "results" / "motion.csv");
+        const auto it = t.column("time"), ix = t.column("x"), iu = t.column("u"),
+                   iX = t.column("X_mooring"), iN = t.column("N_mooring");
+        ASSERT_EQ(t.rows.size(), 80u);
+        double worst = 0;
+        std::vector<double> crossings; // downward zero crossings of x - x0, interpolated
+        double xPrev = 0, tPrev = 0;
+        for (const auto& row : t.rows) {
+            const double X = -k * row[ix] - c * row[iu];
+            worst = std::max({worst, std::abs(row[iX] - X), std::abs(row[iN])});
+            if (xPrev > 0 && row[ix] <= 0)
+                crossings.push_back(tPrev + (row[it] - tPrev) * xPrev / (xPrev - row[ix]));
+            xPrev = row[ix];
+            tPrev = row[it];
+        }
+        ASSERT_EQ(crossings.size(), 2u);
+        const double T = crossings[1] - crossings[0];
+        const double piBeta = M_PI * 1.0 / (0.01 * T); // D = 1 m, nu = 0.01 m^2/s
+        const double Ca = 1 + 4 / std::sqrt(piBeta) + std::pow(piBeta, -1.5);
+        const double T0 = 2 * M_PI * std::sqrt((m + Ca * rhoV) / k);
+        std::printf("spring-mounted cylinder: period %.5f s, 2 pi sqrt((m + C_a rho V)/k) %.5f s "
+                    "with the Stokes C_a %.4f (%+.2f %%), |X_mooring + k x + c u| <= %.2e N\n",
+                    T, T0, Ca, 100 * (T / T0 - 1), worst);
+        EXPECT_LT(worst, 1e-12 * k * u0);
+        EXPECT_NEAR(T, T0, 0.015 * T0);
+    }
+    {
+        const fs::path deck = writeDeck(
+            "forces", loadedDeck() +
+                          "    dof: {surge: fixed, sway: fixed, heave: fixed, roll: fixed, pitch: "
+                          "fixed}\n"
+                          "    loads:\n"
+                          "      - {type: point_force, name: thruster, force: [0, 0.02, 0], point: "
+                          "[0.5, 0, 0.05]}\n"
+                          "      - {type: point_force, name: tow, force: [0.01, 0, 0], frame: "
+                          "earth}\n");
+        const auto r = runFreerun("run " + deck.string() + " --threads 1 --set time.end=0.5");
+        ASSERT_EQ(r.exitCode, 0) << r.output;
+        const auto t = freerun::io::readCsv(deck.parent_path() / "results" / "motion.csv");
+        ASSERT_EQ(t.rows.size(), 10u);
+        double worst = 0;
+        for (const auto& row : t.rows) {
+            const double psi = row[t.column("yaw")] * M_PI / 180;
+            const double thruster[6] = {0, 0.02, 0, 0, 0, 0.01};
+            const double tow[6] = {0.01 * std::cos(psi), -0.01 * std::sin(psi), 0, 0, 0, 0};
+            int i = 0;
+            for (const char* q : {"X", "Y", "Z", "K", "M", "N"}) {
+                worst = std::max(
+                    worst, std::abs(row[t.column(std::string(q) + "_thruster")] - thruster[i]));
+                worst = std::max(worst, std::abs(row[t.column(std::string(q) + "_tow")] - tow[i]));
+                ++i;
+            }
+        }
+        const double yaw = t.rows.back()[t.column("yaw")];
+        std::printf("point forces on a yawing cylinder: yaw %.4f deg after 0.5 s, columns within "
+                    "%.2e of the analytic wrenches\n",
+                    yaw, worst);
+        EXPECT_LT(worst, 1e-15);
+        // the rigid body alone: N t^2 / (2 Izz) = 1.432 deg; the fluid's viscous torque less
+        EXPECT_LT(yaw, 0.01 * 0.25 / (2 * 0.05) * 180 / M_PI);
+        EXPECT_GT(yaw, 0.9 * 0.01 * 0.25 / (2 * 0.05) * 180 / M_PI);
+    }
 }
 
 // An actuator disk rides on its body: the sphere of the neutral test (no gravity) yawing in

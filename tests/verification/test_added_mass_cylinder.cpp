@@ -64,8 +64,9 @@ Result release(double massRatio, int steps) {
     body.mass.inertiaCg = motion::Mat3::Identity() * 0.5 * mass * R * R;
     body.constraints = motion::Constraints::onlyFree({motion::Dof::surge});
     const double F = 0.01; // N
-    body.loads.emplace<motion::PointForce>(
-        motion::PointForce::constant(Vec3(F, 0, 0), motion::ForceFrame::earth, Vec3::Zero()));
+    body.applied = {
+        {"force", std::make_shared<const motion::PointForce>(motion::PointForce::constant(
+                      Vec3(F, 0, 0), motion::ForceFrame::earth, Vec3::Zero()))}};
     body.relaxation = coupling::RelaxationSettings::fromName("aitken", 0.5);
     body.buoyancy = false;
     mesh::RigidMeshMotion motion(m);

@@ -102,7 +102,8 @@ struct CoupledSphere {
     std::optional<coupling::BodyCoupling> body;
     std::optional<flow::FlowDriver> driver;
 
-    CoupledSphere(double nu, double outerTolerance, double mass, motion::Loads loads)
+    CoupledSphere(double nu, double outerTolerance, double mass,
+                  std::shared_ptr<const motion::LoadTerm> load)
         : fl(m, sphereFlow(nu, outerTolerance)), meshMotion(m) {
         const std::size_t hull = static_cast<std::size_t>(m.patchIndex("hull"));
         fl.U.setPatch(hull, BcKind::fixedValue, Vec3::Zero());
@@ -116,7 +117,7 @@ struct CoupledSphere {
         spec.mass.inertiaCg = motion::Mat3::Identity() * 0.4 * mass * R * R;
         spec.initial.position = centre;
         spec.constraints = motion::Constraints::onlyFree({motion::Dof::surge});
-        spec.loads = std::move(loads);
+        spec.applied = {{"load", std::move(load)}};
         spec.relaxation = coupling::RelaxationSettings::fromName("aitken", 0.5);
         spec.buoyancy = false;
         body.emplace(fl, meshMotion, std::move(spec));
@@ -134,10 +135,9 @@ struct Release {
 
 Release release(double massRatio, int steps) {
     const double mass = massRatio * V, F = 0.01; // N
-    motion::Loads loads;
-    loads.emplace<motion::PointForce>(
-        motion::PointForce::constant(Vec3(F, 0, 0), motion::ForceFrame::earth, Vec3::Zero()));
-    CoupledSphere s(1e-4, 1e-9, mass, std::move(loads));
+    CoupledSphere s(1e-4, 1e-9, mass,
+                    std::make_shared<const motion::PointForce>(motion::PointForce::constant(
+                        Vec3(F, 0, 0), motion::ForceFrame::earth, Vec3::Zero())));
     Release r;
     for (int n = 0; n < steps; ++n) {
         const flow::StepResult st = s.driver->step(0.01);
@@ -188,9 +188,9 @@ TEST(AddedMassSphere, SpringMountedPeriodCarriesStokesAddedMass) {
     motion::Vector6 stiffness = motion::Vector6::Zero(), equilibrium = motion::Vector6::Zero();
     stiffness[0] = k;
     equilibrium[0] = xEq;
-    motion::Loads loads;
-    loads.emplace<motion::SpringDamper>(stiffness, motion::Vector6::Zero(), equilibrium);
-    CoupledSphere s(nu, 1e-6, mass, std::move(loads));
+    CoupledSphere s(nu, 1e-6, mass,
+                    std::make_shared<const motion::SpringDamper>(stiffness, motion::Vector6::Zero(),
+                                                                 equilibrium));
 
     const double T = 2 * M_PI * std::sqrt((mass + Ca * V) / k);
     const int perPeriod = 50, steps = 2 * perPeriod;
