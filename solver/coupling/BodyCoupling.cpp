@@ -130,11 +130,16 @@ void BodyCoupling::endIteration(const core::TimeStep&, flow::Residuals&) {
     if (held_) {
         // still held: the state of a body at rest (its history too, for BDF2 after release)
         statePrev_ = state_;
+        spec_.constraints.apply(statePrev_, time0_);
         fluid_ = raw_;
         return;
     }
     acceleration_ = cn_.acceleration();
+    // BDF2's history: the step's start with the velocity the constraints gave it (in earth
+    // axes they change the body components of the free DOFs too; the first start, the initial
+    // state, may not satisfy them)
     statePrev_ = state_;
+    spec_.constraints.apply(statePrev_, time0_);
     state_ = cn_.accept();
     fluid_ = relax_.current();
     maxSpeed_ = std::max(maxSpeed_, state_.linearVelocity.norm());

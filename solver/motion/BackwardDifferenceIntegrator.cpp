@@ -44,12 +44,16 @@ void BackwardDifferenceIntegrator::beginStep(const RigidBodyState& s0, double t0
 
 // the pose at t1 that the backward difference gives for the velocities nu1
 void BackwardDifferenceIntegrator::update(const Vector6& nu1) {
+    // the rates' constraints (body axes) first, the attitude from them, then those of the
+    // velocities, which in earth axes refer to the new attitude
     s1_.setNu(nu1);
     constraints_.apply(s1_, t0_ + dt_);
     const double c0 = c_.c0, c1 = c_.c1, c2 = c_.c2;
     const Vec3 psi = (dt_ * s1_.angularVelocity + c2 * psiPrev_) / c0;
     s1_.attitude = s0_.attitude * rotationVectorToQuaternion(psi);
     s1_.normalise();
+    s1_.linearVelocity = nu1.head<3>();
+    constraints_.apply(s1_, t0_ + dt_);
     s1_.position =
         (dt_ * (s1_.rotation() * s1_.linearVelocity) + c1 * s0_.position + c2 * sPrev_.position) /
         c0;

@@ -35,7 +35,10 @@ public:
     };
     BackwardDifferenceIntegrator(RigidBody body, Constraints constraints, Loads loads);
 
-    /// Start a step from s0 at t0; sPrev is the state a step before (used if c2 != 0);
+    /// Start a step from s0 at t0; sPrev is the state a step before (used if c2 != 0), its
+    /// velocity satisfying the constraints at its time (as an accepted state does): with the
+    /// translations constrained in earth axes, the body velocities of the free DOFs depend on
+    /// the constrained ones, and a velocity the constraints would change costs an O(dt) error;
     /// extraOld the caller's wrench at s0 (for the explicit predictor). Throws MotionError
     /// for dt <= 0 or coefficients that are not a consistent difference (c0 - c1 - c2 = 0).
     void beginStep(const RigidBodyState& s0, double t0, double dt, Coefficients c,

@@ -109,11 +109,15 @@ void CrankNicolson::beginStep(const RigidBodyState& s0, double t0, double dt,
 
 // the state at t1 for the new-time velocities nu1 (constrained entries overwritten)
 void CrankNicolson::update(const Vector6& nu1) {
+    // the rates' constraints (body axes) first, the attitude from them, then those of the
+    // velocities, which in earth axes refer to the new attitude
     s1_.setNu(nu1);
     constraints_.apply(s1_, t0_ + dt_);
     const Vec3 meanOmega = 0.5 * (s0_.angularVelocity + s1_.angularVelocity);
     s1_.attitude = s0_.attitude * rotationVectorToQuaternion(dt_ * meanOmega);
     s1_.normalise();
+    s1_.linearVelocity = nu1.head<3>();
+    constraints_.apply(s1_, t0_ + dt_);
     s1_.position =
         s0_.position +
         0.5 * dt_ * (s0_.rotation() * s0_.linearVelocity + s1_.rotation() * s1_.linearVelocity);

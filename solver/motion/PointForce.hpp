@@ -11,7 +11,8 @@
 
 namespace freerun::motion {
 
-enum class ForceFrame { earth, body };
+/// The frame a force's direction is fixed in.
+using ForceFrame = Frame;
 
 class PointForce : public LoadTerm {
 public:

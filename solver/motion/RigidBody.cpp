@@ -102,7 +102,7 @@ StateDerivative RigidBody::derivative(const RigidBodyState& s, const Vector6& ta
                                       const Constraints& constraints, double t) const {
     StateDerivative d;
     kinematics(s, d);
-    d.acceleration = constraints.accelerations(massMatrix_, tau - coriolisForce(s.nu()), t);
+    d.acceleration = constraints.accelerations(massMatrix_, tau - coriolisForce(s.nu()), s, t);
     return d;
 }
 

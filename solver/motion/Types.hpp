@@ -24,6 +24,9 @@ inline constexpr int index(Dof d) {
     return static_cast<int>(d);
 }
 
+/// The frame a vector is resolved in: the earth-fixed inertial frame or the body frame.
+enum class Frame { earth, body };
+
 /// Bad input to the motion module (non-physical mass properties, ill-formed tables, ...).
 class MotionError : public std::runtime_error {
 public:
