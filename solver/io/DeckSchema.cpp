@@ -876,17 +876,17 @@ Schema makeDeckSchema() {
         withDefault("phase", number("deg"), "0", "Phase of the sinusoid."),
         optional("table", text(), "a sinusoid",
                  "CSV file (relative to the deck) with columns time (s) and velocity (m/s or "
-                 "deg/s, body frame), linearly interpolated, held beyond its ends."),
+                 "deg/s, in the DOF's axes), linearly interpolated, held beyond its ends."),
     });
     // the six DOFs: a mode each, and a motion for the prescribed ones
     std::vector<Field> dofModes, dofMotions;
-    for (const auto& [dof, what] :
-         std::vector<std::pair<const char*, const char*>>{{"surge", "Surge (body x)"},
-                                                          {"sway", "Sway (body y)"},
-                                                          {"heave", "Heave (body z)"},
-                                                          {"roll", "Roll (about body x)"},
-                                                          {"pitch", "Pitch (about body y)"},
-                                                          {"yaw", "Yaw (about body z)"}}) {
+    for (const auto& [dof, what] : std::vector<std::pair<const char*, const char*>>{
+             {"surge", "Surge (body x; earth x with translation_frame: earth)"},
+             {"sway", "Sway (body y; earth y with translation_frame: earth)"},
+             {"heave", "Heave (body z; earth z with translation_frame: earth)"},
+             {"roll", "Roll (about body x)"},
+             {"pitch", "Pitch (about body y)"},
+             {"yaw", "Yaw (about body z)"}}) {
         dofModes.push_back(withDefault(dof, dofMode, "free", std::string(what) + "."));
         dofMotions.push_back(
             optional(dof, prescribedDof, "not prescribed", std::string(what) + ": its motion."));
@@ -924,6 +924,11 @@ Schema makeDeckSchema() {
                       "eta0 of roll, pitch, yaw."),
          }},
     });
+    dofModes.push_back(withDefault(
+        "translation_frame", oneOf({"body", "earth"}), "body",
+        "Axes of the surge, sway and heave constraints: the body's (its velocity u, v, w) or "
+        "the earth's (the CG's earth velocity: a depth held while the body pitches, a tow "
+        "along earth x). Roll, pitch and yaw are always about the body axes (docs/motion.md)."));
     const Schema body = mapOf({
         required("name", text(), "Name in motion.csv and summary.json."),
         required("patches", listOf(text()).minItems(1),

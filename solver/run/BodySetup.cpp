@@ -192,6 +192,8 @@ void setupBodies(const io::Deck& deck, CaseSetup& c) {
                     throw b["dof"][dof].error(b["dof"][dof].string() + " on a 2D mesh",
                                               "fixed (the motion stays in the x-y plane)");
         }
+        if (b["dof"]["translation_frame"].string() == "earth")
+            spec.constraints.translationFrame(motion::Frame::earth);
         for (int d = 0; d < 6; ++d) {
             const auto dof = static_cast<motion::Dof>(d);
             const std::string mode = b["dof"][kDofNames[d]].string();
@@ -321,7 +323,9 @@ std::string describeBodies(const CaseSetup& c) {
                 << point(cs.centroid) << " m, buoyancy " << rho * g * cs.volume << " N";
         else
             out << "open surface (" << cs.problem << ")";
-        out << "; DOFs";
+        out << "; DOFs ("
+            << (b.constraints.translationFrame() == motion::Frame::earth ? "earth" : "body")
+            << " axes for the translations)";
         for (int d = 0; d < 6; ++d) {
             const auto mode = b.constraints.mode(static_cast<motion::Dof>(d));
             out << " " << kDofNames[d] << "="

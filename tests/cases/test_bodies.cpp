@@ -266,6 +266,11 @@ std::string loadedDeck() {
 //      analytic wrenches in body axes at the row's yaw (the tow turns against the body), to
 //      round-off, and the body turns by less than the rigid body alone would (1.432 deg)
 //      and more than 90 % of that (the viscous torque; measured 1.3638 deg).
+//  (c) The same yawing cylinder with its translations in earth axes, earth x fixed and earth
+//      y free under an earth-axes push of 0.01 N (and the thruster's 0.02 N): earth x stays
+//      0 while it yaws (in body axes a fixed surge would drag x along with the turning
+//      sway), and y moves by less than F t^2 / (2 (m + rho V)) with F = 0.03 N and more than
+//      80 % of it (the history force; measured 98.3 %).
 TEST(Bodies, SpringDamperAndPointForcesFromTheDeck) {
     const double m = 0.785398, rhoV = 0.0785398, k = 8.52, c = 0.05, u0 = 0.05;
     {
@@ -340,6 +345,34 @@ TEST(Bodies, SpringDamperAndPointForcesFromTheDeck) {
         // the rigid body alone: N t^2 / (2 Izz) = 1.432 deg; the fluid's viscous torque less
         EXPECT_LT(yaw, 0.01 * 0.25 / (2 * 0.05) * 180 / M_PI);
         EXPECT_GT(yaw, 0.9 * 0.01 * 0.25 / (2 * 0.05) * 180 / M_PI);
+    }
+    {
+        const fs::path deck = writeDeck(
+            "earth_axes", loadedDeck() +
+                              "    dof: {surge: fixed, heave: fixed, roll: fixed, pitch: "
+                              "fixed, translation_frame: earth}\n"
+                              "    loads:\n"
+                              "      - {type: point_force, name: thruster, force: [0, 0.02, 0], "
+                              "point: [0.5, 0, 0.05]}\n"
+                              "      - {type: point_force, name: push, force: [0, 0.01, 0], "
+                              "frame: earth}\n");
+        const auto r = runFreerun("run " + deck.string() + " --threads 1 --set time.end=0.5");
+        ASSERT_EQ(r.exitCode, 0) << r.output;
+        const auto t = freerun::io::readCsv(deck.parent_path() / "results" / "motion.csv");
+        ASSERT_EQ(t.rows.size(), 10u);
+        double xMax = 0;
+        for (const auto& row : t.rows) xMax = std::max(xMax, std::abs(row[t.column("x")]));
+        const auto& last = t.rows.back();
+        const double y = last[t.column("y")], yaw = last[t.column("yaw")];
+        // F t^2 / (2 (m + m_a)), F the push and the thruster's 0.02 N (it turns by 1.4 deg)
+        const double yRigid = 0.03 * 0.25 / (2 * (m + rhoV));
+        std::printf("earth axes: earth x held to %.2e m while yawing to %.3f deg; y %.4e m "
+                    "(F t^2 / (2 (m + rho V)) %.4e m)\n",
+                    xMax, yaw, y, yRigid);
+        EXPECT_LT(xMax, 1e-12);
+        EXPECT_GT(yaw, 1.0);
+        EXPECT_LT(y, yRigid);
+        EXPECT_GT(y, 0.8 * yRigid);
     }
 }
 
