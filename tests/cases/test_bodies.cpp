@@ -250,6 +250,16 @@ std::string loadedDeck() {
     return d;
 }
 
+// runs loadedDeck() with `more` appended (the body's dof and loads) to time `end`, and
+// returns its motion.csv
+freerun::io::CsvTable runLoaded(const std::string& name, const std::string& more,
+                                const std::string& end) {
+    const fs::path deck = writeDeck(name, loadedDeck() + more);
+    const auto r = runFreerun("run " + deck.string() + " --threads 1 --set time.end=" + end);
+    EXPECT_EQ(r.exitCode, 0) << r.output;
+    return freerun::io::readCsv(deck.parent_path() / "results" / "motion.csv");
+}
+
 } // namespace
 
 // Loads in the deck (issue 14): the coasting cylinder's mesh, gravity off, m/(rho V) = 10.
@@ -274,17 +284,15 @@ std::string loadedDeck() {
 TEST(Bodies, SpringDamperAndPointForcesFromTheDeck) {
     const double m = 0.785398, rhoV = 0.0785398, k = 8.52, c = 0.05, u0 = 0.05;
     {
-        const fs::path deck = writeDeck(
-            "spring", loadedDeck() +
-                          "    velocity: [0.05, 0, 0]\n"
-                          "    dof: {sway: fixed, heave: fixed, roll: fixed, pitch: fixed, yaw: "
-                          "fixed}\n"
-                          "    loads:\n"
-                          "      - {type: spring_damper, name: mooring, stiffness: [8.52, 0, 0, "
-                          "0, 0, 0], damping: [0.05, 0, 0, 0, 0, 0]}\n");
-        const auto r = runFreerun("run " + deck.string() + " --threads 1");
-        ASSERT_EQ(r.exitCode, 0) << r.output;
-        const auto t = freerun::io::readCsv(deck.parent_path() / "results" / "motion.csv");
+        const auto t =
+            runLoaded("spring",
+                      "    velocity: [0.05, 0, 0]\n"
+                      "    dof: {sway: fixed, heave: fixed, roll: fixed, pitch: fixed, yaw: "
+                      "fixed}\n"
+                      "    loads:\n"
+                      "      - {type: spring_damper, name: mooring, stiffness: [8.52, 0, 0, "
+                      "0, 0, 0], damping: [0.05, 0, 0, 0, 0, 0]}\n",
+                      "4");
         const auto it = t.column("time"), ix = t.column("x"), iu = t.column("u"),
                    iX = t.column("X_mooring"), iN = t.column("N_mooring");
         ASSERT_EQ(t.rows.size(), 80u);
@@ -311,18 +319,16 @@ TEST(Bodies, SpringDamperAndPointForcesFromTheDeck) {
         EXPECT_NEAR(T, T0, 0.015 * T0);
     }
     {
-        const fs::path deck = writeDeck(
-            "forces", loadedDeck() +
-                          "    dof: {surge: fixed, sway: fixed, heave: fixed, roll: fixed, pitch: "
-                          "fixed}\n"
-                          "    loads:\n"
-                          "      - {type: point_force, name: thruster, force: [0, 0.02, 0], point: "
-                          "[0.5, 0, 0.05]}\n"
-                          "      - {type: point_force, name: tow, force: [0.01, 0, 0], frame: "
-                          "earth}\n");
-        const auto r = runFreerun("run " + deck.string() + " --threads 1 --set time.end=0.5");
-        ASSERT_EQ(r.exitCode, 0) << r.output;
-        const auto t = freerun::io::readCsv(deck.parent_path() / "results" / "motion.csv");
+        const auto t =
+            runLoaded("forces",
+                      "    dof: {surge: fixed, sway: fixed, heave: fixed, roll: fixed, pitch: "
+                      "fixed}\n"
+                      "    loads:\n"
+                      "      - {type: point_force, name: thruster, force: [0, 0.02, 0], point: "
+                      "[0.5, 0, 0.05]}\n"
+                      "      - {type: point_force, name: tow, force: [0.01, 0, 0], frame: "
+                      "earth}\n",
+                      "0.5");
         ASSERT_EQ(t.rows.size(), 10u);
         double worst = 0;
         for (const auto& row : t.rows) {
@@ -347,18 +353,15 @@ TEST(Bodies, SpringDamperAndPointForcesFromTheDeck) {
         EXPECT_GT(yaw, 0.9 * 0.01 * 0.25 / (2 * 0.05) * 180 / M_PI);
     }
     {
-        const fs::path deck = writeDeck(
-            "earth_axes", loadedDeck() +
-                              "    dof: {surge: fixed, heave: fixed, roll: fixed, pitch: "
-                              "fixed, translation_frame: earth}\n"
-                              "    loads:\n"
-                              "      - {type: point_force, name: thruster, force: [0, 0.02, 0], "
-                              "point: [0.5, 0, 0.05]}\n"
-                              "      - {type: point_force, name: push, force: [0, 0.01, 0], "
-                              "frame: earth}\n");
-        const auto r = runFreerun("run " + deck.string() + " --threads 1 --set time.end=0.5");
-        ASSERT_EQ(r.exitCode, 0) << r.output;
-        const auto t = freerun::io::readCsv(deck.parent_path() / "results" / "motion.csv");
+        const auto t = runLoaded("earth_axes",
+                                 "    dof: {surge: fixed, heave: fixed, roll: fixed, pitch: "
+                                 "fixed, translation_frame: earth}\n"
+                                 "    loads:\n"
+                                 "      - {type: point_force, name: thruster, force: [0, 0.02, 0], "
+                                 "point: [0.5, 0, 0.05]}\n"
+                                 "      - {type: point_force, name: push, force: [0, 0.01, 0], "
+                                 "frame: earth}\n",
+                                 "0.5");
         ASSERT_EQ(t.rows.size(), 10u);
         double xMax = 0;
         for (const auto& row : t.rows) xMax = std::max(xMax, std::abs(row[t.column("x")]));
