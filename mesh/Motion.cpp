@@ -42,7 +42,7 @@ double sweptVolume(const Mesh& m, Label f, const std::vector<Vec3>& from,
 RigidMeshMotion::RigidMeshMotion(Mesh& m)
     : m_(m), X_(m.points), Cf0_(m.Cf), Sf0_(m.Sf), C0_(m.C), delta0_(m.delta),
       shift0_(m.neighbourShift), swept_(static_cast<std::size_t>(m.nFaces()), 0.0),
-      sweptOld_(swept_) {
+      sweptOld_(swept_), startPoints_(m.points) {
     for (const auto& cp : m.cyclics) separation0_.push_back(cp.separation);
 }
 
@@ -80,7 +80,12 @@ void RigidMeshMotion::sweep(const RigidTransform& from, const RigidTransform& to
 
 void RigidMeshMotion::moveTo(const RigidTransform& T) {
     place(T);
-    sweep(start_, present_, swept_);
+    // from the step start's points (kept) to the points just placed: no transform here
+    if (start_ == present_) {
+        std::fill(swept_.begin(), swept_.end(), 0.0);
+        return;
+    }
+    for (Label f = 0; f < m_.nFaces(); ++f) swept_[f] = sweptVolume(m_, f, startPoints_, m_.points);
 }
 
 void RigidMeshMotion::beginStep() {
@@ -88,6 +93,7 @@ void RigidMeshMotion::beginStep() {
     previousStart_ = start_;
     previousValid_ = true;
     start_ = present_;
+    startPoints_ = m_.points;
     std::fill(swept_.begin(), swept_.end(), 0.0);
 }
 
@@ -107,6 +113,7 @@ void RigidMeshMotion::setState(const State& s) {
         sweep(previousStart_, start_, sweptOld_);
     else
         std::fill(sweptOld_.begin(), sweptOld_.end(), 0.0);
+    for (std::size_t i = 0; i < X_.size(); ++i) startPoints_[i] = start_(X_[i]);
     place(s.present);
     sweep(start_, present_, swept_);
 }

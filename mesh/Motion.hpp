@@ -88,6 +88,7 @@ private:
     RigidTransform present_, start_, previousStart_;
     bool previousValid_ = false;
     std::vector<double> swept_, sweptOld_;
+    std::vector<Vec3> startPoints_; ///< the points at the step's start (start_ of X_)
     void place(const RigidTransform& T);
     void sweep(const RigidTransform& from, const RigidTransform& to, std::vector<double>& v) const;
 };

@@ -36,9 +36,9 @@ void MovingMesh::beforeOuterIteration() {
     if (!ts_.transient()) return; // a steady iteration: the mesh stays
     present_ = kinematics_(stepEnd_);
     if (!(present_.transform == motion_.transform())) {
-        const std::vector<Vec3> SfBefore = flow_.mesh().Sf;
+        SfBefore_ = flow_.mesh().Sf;
         motion_.moveTo(present_.transform);
-        flow_.meshMoved(SfBefore);
+        flow_.meshMoved(SfBefore_);
     }
     const core::BackwardDifference k = ts_.coefficients();
     motion_.meshFlux(ts_.dt, k.c0, k.c2, flow_.meshPhi);

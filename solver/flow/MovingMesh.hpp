@@ -54,6 +54,7 @@ private:
     core::TimeStep ts_;
     double stepEnd_ = 0;
     MeshKinematics present_;
+    std::vector<Vec3> SfBefore_; ///< the area vectors before a move (kept: no allocation)
 };
 
 } // namespace freerun::flow

@@ -219,42 +219,34 @@ applyCheckpoint(const io::CheckpointData& d, flow::IncompressibleFlow& fl,
                 const std::vector<std::unique_ptr<sources::MomentumSource>>* sources,
                 coupling::BodyCoupling* body,
                 std::vector<std::unique_ptr<coupling::PropulsorController>>* controllers) {
-    if (controllers)
-        for (const auto& k : *controllers) {
-            const auto it = d.arrays.find("controller_" + k->name());
-            if (it == d.arrays.end())
-                throw io::CheckpointError("the checkpoint has no state of controller '" +
-                                          k->name() + "'");
-            try {
-                k->setCheckpointState(it->second.values);
-            } catch (const std::invalid_argument& e) {
-                throw io::CheckpointError("checkpoint dataset controller_" + k->name() + ": " +
-                                          e.what());
-            }
+    // a participant's numbers, from its dataset; `missing`: why its absence is an error
+    // (empty: the participant keeps its own state)
+    auto restore = [&](const std::string& dataset, const std::string& missing, auto&& set) {
+        const auto it = d.arrays.find(dataset);
+        if (it == d.arrays.end()) {
+            if (missing.empty()) return;
+            throw io::CheckpointError(missing);
         }
-    if (body) {
-        const auto it = d.arrays.find("body_" + body->name());
-        if (it == d.arrays.end())
-            throw io::CheckpointError("the checkpoint has no state of body '" + body->name() +
-                                      "' (dataset body_" + body->name() +
-                                      "): it was written by a run without that body");
         try {
-            body->setCheckpointState(it->second.values);
+            set(it->second.values);
         } catch (const std::invalid_argument& e) {
-            throw io::CheckpointError("checkpoint dataset body_" + body->name() + ": " + e.what());
+            throw io::CheckpointError("checkpoint dataset " + dataset + ": " + e.what());
         }
-    }
+    };
+    if (controllers)
+        for (const auto& k : *controllers)
+            restore("controller_" + k->name(),
+                    "the checkpoint has no state of controller '" + k->name() + "'",
+                    [&](const std::vector<double>& v) { k->setCheckpointState(v); });
+    if (body)
+        restore("body_" + body->name(),
+                "the checkpoint has no state of body '" + body->name() + "' (dataset body_" +
+                    body->name() + "): it was written by a run without that body",
+                [&](const std::vector<double>& v) { body->setCheckpointState(v); });
     if (sources)
-        for (const auto& src : *sources) {
-            const auto it = d.arrays.find("source_" + src->name());
-            if (it == d.arrays.end()) continue;
-            try {
-                src->setState(it->second.values);
-            } catch (const std::invalid_argument& e) {
-                throw io::CheckpointError("checkpoint dataset source_" + src->name() + ": " +
-                                          e.what());
-            }
-        }
+        for (const auto& src : *sources)
+            restore("source_" + src->name(), "",
+                    [&](const std::vector<double>& v) { src->setState(v); });
     flow::FlowState st = flowState(d);
     // the cell arrays as the flow keeps them: owned cells, or owned and ghosts
     const flow::FlowState now = fl.state();
