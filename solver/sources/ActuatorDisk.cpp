@@ -235,7 +235,8 @@ public:
                 why = "a thrust polynomial of degree above 2 has no inverse here";
                 return false;
             }
-            const motion::ThrustBranch b{c.size() > 2 ? c[2] : 0.0, c.size() > 1 ? c[1] : 0.0, c[0]};
+            const motion::ThrustBranch b{c.size() > 2 ? c[2] : 0.0, c.size() > 1 ? c[1] : 0.0,
+                                         c[0]};
             try {
                 givenRpm = motion::ThrustCurve(b, b).rate(T);
             } catch (const motion::MotionError& e) {
@@ -352,7 +353,12 @@ public:
             // disk); the thrust of the last update is the one that induced u_d
             const double ud = diskVelocity_;
             const double ui = (ud > 0 && thrust_ > 0) ? thrust_ / (2 * density * A * ud) : 0.0;
-            inflow_ = ud - ui;
+            // a disk drawing fluid through it (u_d > 0) has an undisturbed inflow of at least
+            // 0: u_d - u_i < 0 is no state of momentum theory but a slipstream not yet built
+            // up (a disk started from rest has u_d -> 0, u_i -> infinity), and the J < 0 it
+            // gave the B-series cubic far outside its range (thrust jumping between -80 and
+            // +6 N in the outer iterations of the first step of cases/auv-free-running)
+            inflow_ = ud > 0 ? std::max(ud - ui, 0.0) : ud;
             break;
         }
         }

@@ -59,6 +59,16 @@ std::string deck(const std::string& disk, int iterations = 5) {
                         std::to_string(iterations));
 }
 
+// the deck as a transient run (steps of 0.01 s to `end`) on a coarser box; `pimple` adds
+// solver keys
+std::string transientDeck(const std::string& disk, const std::string& end,
+                          const std::string& pimple) {
+    const std::string text = replaceFirst(deck(disk), "solver:\n  max_iterations: 5\n",
+                                          "time: {step: 0.01, end: " + end +
+                                              "}\nsolver:\n  algorithm: pimple\n" + pimple);
+    return replaceFirst(text, "cells: [24, 12, 12]", "cells: [12, 6, 6]");
+}
+
 struct CaseRun {
     fs::path dir;
     CommandResult r;
@@ -173,6 +183,29 @@ TEST(Propulsors, OpenWaterModeConvergesToItsOperatingPoint) {
     // the disk-average inflow sits below the stream speed by less than the induced velocity
     EXPECT_GT(Va, 0.3);
     EXPECT_LT(Va, 0.55);
+}
+
+TEST(Propulsors, OpenWaterDiskStartedFromRestIsAtBollard) {
+    // a disk switched on in still water: its disk-average velocity u_d starts from 0, so the
+    // momentum-theory induced velocity T/(2 rho A u_d) of the lagged thrust exceeds it while
+    // the slipstream builds up; the undisturbed inflow is then 0 (J = 0, the bollard thrust),
+    // not u_d - u_i < 0, which put the B-series cubic far outside its range (the thrust of
+    // cases/auv-free-running jumped between -80 and +6 N in the outer iterations)
+    const std::string text =
+        replaceFirst(transientDeck("    mode: open_water\n    rpm: 60\n"
+                                   "    b_series: {blades: 4, pitch_ratio: 1.0, area_ratio: 0.7}\n",
+                                   "0.05", "  outer_correctors: 4\n"),
+                     "velocity: [0.5, 0, 0]", "velocity: [0, 0, 0]");
+    const CaseRun r = run("from_rest", text);
+    ASSERT_EQ(r.r.exitCode, 0) << r.r.output;
+    const auto t = freerun::io::readCsv(r.dir / "results" / "propulsors.csv");
+    ASSERT_EQ(t.rows.size(), 5u);
+    const double T0 = freerun::sources::bSeriesKT(0, 1.0, 0.7, 4) * rho * std::pow(D, 4);
+    for (const auto& row : t.rows) {
+        EXPECT_GT(row.at(t.column("prop_disk_velocity")), 0) << "t = " << row.at(0);
+        EXPECT_EQ(row.at(t.column("prop_J")), 0) << "t = " << row.at(0);
+        EXPECT_NEAR(row.at(t.column("prop_thrust")) / T0, 1.0, 1e-13) << "t = " << row.at(0);
+    }
 }
 
 TEST(Propulsors, ThrustCurveMode) {
@@ -344,12 +377,9 @@ TEST(Propulsors, RadialTableLoadingUpstreamPlaneInflowAndBody) {
 
 TEST(Propulsors, RampInATransientRun) {
     // seed 004's ramp: off before 0.02 s, linear to full thrust over 0.04 s; dt = 0.01 s
-    std::string text = deck("    mode: thrust\n    thrust: 0.2\n"
-                            "    ramp: {start: 0.02, duration: 0.04}\n");
-    text = replaceFirst(text, "solver:\n  max_iterations: 5\n",
-                        "time: {step: 0.01, end: 0.08}\nsolver:\n  algorithm: pimple\n"
-                        "  max_iterations: 5\n");
-    text = replaceFirst(text, "cells: [24, 12, 12]", "cells: [12, 6, 6]");
+    const std::string text = transientDeck("    mode: thrust\n    thrust: 0.2\n"
+                                           "    ramp: {start: 0.02, duration: 0.04}\n",
+                                           "0.08", "  max_iterations: 5\n");
     const CaseRun r = run("ramp", text);
     ASSERT_EQ(r.r.exitCode, 0) << r.r.output;
     const auto t = freerun::io::readCsv(r.dir / "results" / "propulsors.csv");
