@@ -14,6 +14,10 @@
 
 #include <regex>
 
+#include <vtkPointSet.h>
+#include <vtkSmartPointer.h>
+#include <vtkXMLGenericDataObjectReader.h>
+
 using namespace freerun::testing;
 namespace fs = std::filesystem;
 
@@ -151,6 +155,12 @@ TEST(Bodies, BadInput) {
         {"inertia",
          with("inertia: [52.36, 52.36, 52.36, 0, 0, 0]", "inertia: [1, 1, 5, 0, 0, 0]"),
          {"bodies.0.inertia", "triangle"}},
+        {"inertia_zero",
+         with("inertia: [52.36, 52.36, 52.36, 0, 0, 0]", "inertia: [0, 52.36, 52.36, 0, 0, 0]"),
+         {"bodies.0.inertia", "positive definite"}},
+        {"open_surface",
+         replaceFirst(kCoasting, "gravity: [0, 0, 0]", "gravity: [0, 0, -9.81]"),
+         {"bodies.0.patches", "do not close", "frontAndBack"}},
         {"prescribed",
          with("    inertia:", "    dof: {surge: prescribed}\n    inertia:"),
          {"bodies.0.dof.surge", "prescribed without its motion"}},
@@ -250,14 +260,30 @@ std::string loadedDeck() {
     return d;
 }
 
+struct LoadedRun {
+    freerun::io::CsvTable motion;
+    fs::path results;
+};
+
 // runs loadedDeck() with `more` appended (the body's dof and loads) to time `end`, and
 // returns its motion.csv
-freerun::io::CsvTable runLoaded(const std::string& name, const std::string& more,
-                                const std::string& end) {
+LoadedRun runLoaded(const std::string& name, const std::string& more, const std::string& end) {
     const fs::path deck = writeDeck(name, loadedDeck() + more);
     const auto r = runFreerun("run " + deck.string() + " --threads 1 --set time.end=" + end);
     EXPECT_EQ(r.exitCode, 0) << r.output;
-    return freerun::io::readCsv(deck.parent_path() / "results" / "motion.csv");
+    const fs::path out = deck.parent_path() / "results";
+    return {freerun::io::readCsv(out / "motion.csv"), out};
+}
+
+// the bounds [xmin xmax ymin ymax zmin zmax] of the points of a .vtu or .vtp file
+std::array<double, 6> pointBounds(const fs::path& file) {
+    vtkSmartPointer<vtkXMLGenericDataObjectReader> r =
+        vtkSmartPointer<vtkXMLGenericDataObjectReader>::New();
+    r->SetFileName(file.string().c_str());
+    r->Update();
+    std::array<double, 6> b{};
+    vtkPointSet::SafeDownCast(r->GetOutput())->GetBounds(b.data());
+    return b;
 }
 
 } // namespace
@@ -284,7 +310,7 @@ freerun::io::CsvTable runLoaded(const std::string& name, const std::string& more
 TEST(Bodies, SpringDamperAndPointForcesFromTheDeck) {
     const double m = 0.785398, rhoV = 0.0785398, k = 8.52, c = 0.05, u0 = 0.05;
     {
-        const auto t =
+        const LoadedRun run =
             runLoaded("spring",
                       "    velocity: [0.05, 0, 0]\n"
                       "    dof: {sway: fixed, heave: fixed, roll: fixed, pitch: fixed, yaw: "
@@ -293,9 +319,20 @@ TEST(Bodies, SpringDamperAndPointForcesFromTheDeck) {
                       "      - {type: spring_damper, name: mooring, stiffness: [8.52, 0, 0, "
                       "0, 0, 0], damping: [0.05, 0, 0, 0, 0, 0]}\n",
                       "4");
+        const auto& t = run.motion;
         const auto it = t.column("time"), ix = t.column("x"), iu = t.column("u"),
                    iX = t.column("X_mooring"), iN = t.column("N_mooring");
         ASSERT_EQ(t.rows.size(), 80u);
+        // the outputs show the moved mesh: the last surface and field files are the
+        // cylinder and the domain where the body left them
+        const double xEnd = t.rows.back()[ix];
+        const auto wall = pointBounds(run.results / "surfaces_1.vtp");
+        const auto domain = pointBounds(run.results / "fields_1.vtu");
+        std::printf("moved outputs: wall centre x %.3e m, domain centre x %.3e m, body x %.3e m\n",
+                    0.5 * (wall[0] + wall[1]), 0.5 * (domain[0] + domain[1]), xEnd);
+        EXPECT_GT(std::abs(xEnd), 1e-3);
+        EXPECT_NEAR(0.5 * (wall[0] + wall[1]), xEnd, 1e-12);
+        EXPECT_NEAR(0.5 * (domain[0] + domain[1]), xEnd, 1e-12);
         double worst = 0;
         std::vector<double> crossings; // downward zero crossings of x - x0, interpolated
         double xPrev = 0, tPrev = 0;
@@ -328,7 +365,8 @@ TEST(Bodies, SpringDamperAndPointForcesFromTheDeck) {
                       "[0.5, 0, 0.05]}\n"
                       "      - {type: point_force, name: tow, force: [0.01, 0, 0], frame: "
                       "earth}\n",
-                      "0.5");
+                      "0.5")
+                .motion;
         ASSERT_EQ(t.rows.size(), 10u);
         double worst = 0;
         for (const auto& row : t.rows) {
@@ -361,7 +399,8 @@ TEST(Bodies, SpringDamperAndPointForcesFromTheDeck) {
                                  "point: [0.5, 0, 0.05]}\n"
                                  "      - {type: point_force, name: push, force: [0, 0.01, 0], "
                                  "frame: earth}\n",
-                                 "0.5");
+                                 "0.5")
+                           .motion;
         ASSERT_EQ(t.rows.size(), 10u);
         double xMax = 0;
         for (const auto& row : t.rows) xMax = std::max(xMax, std::abs(row[t.column("x")]));
