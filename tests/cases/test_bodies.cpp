@@ -296,7 +296,9 @@ std::array<double, 6> pointBounds(const fs::path& file) {
 //      (pi beta)^-3/2 with beta = D^2/(nu T) (Sarpkaya 1986, J. Fluid Mech. 165: its C_m
 //      minus the Froude-Krylov 1): beta = 49, C_a = 1.32 here (against the potential-flow
 //      C_a = 1 the measured period is 2.3 % longer). Measured: period 2.0466 s, +0.82 % (the Stokes
-//      layer, delta = 0.08 m, spans three cells); the column to 0 N.
+//      layer, delta = 0.08 m, spans three cells); the column to 0 N. The last fields and
+//      surfaces files show the mesh where the body left it (centres of their points'
+//      bounds at the body's x to 1e-12 m; measured: equal to the printed digits).
 //  (b) Yaw only, a body-axes force of 0.02 N along y at 0.5 m ahead of the CG (a yaw moment
 //      of 0.01 N m) and an earth-axes tow of 0.01 N along x at the CG: their columns are the
 //      analytic wrenches in body axes at the row's yaw (the tow turns against the body), to
