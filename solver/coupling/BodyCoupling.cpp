@@ -17,6 +17,13 @@ void converge(motion::BackwardDifferenceIntegrator& cn, const motion::Vector6& w
         if (cn.correction() < 1e-15) return;
     }
 }
+
+// A body whose DOFs are all fixed or prescribed (towed, forced to oscillate) moves the same
+// whatever its loads: there is no coupling to converge, and its wrench is the fluid's as
+// integrated, unrelaxed.
+bool movedByItsLoads(const motion::Constraints& k) {
+    return k.freeCount() > 0;
+}
 } // namespace
 
 BodyCoupling::BodyCoupling(flow::IncompressibleFlow& flow, mesh::RigidMeshMotion& motion,
@@ -121,6 +128,10 @@ void BodyCoupling::beforeOuterIteration() {
 void BodyCoupling::afterOuterIteration(flow::Residuals& r) {
     raw_ = loadsAt(flowState_);
     if (held_) return; // nothing moves: no coupling residual
+    if (!movedByItsLoads(spec_.constraints)) {
+        converge(cn_, raw_); // the constraint reactions of this wrench; no residual
+        return;
+    }
     const motion::Vector6 relaxed = relax_.next(raw_);
     converge(cn_, relaxed);
     r.transport.emplace_back("body " + spec_.name, relax_.residual());
@@ -136,7 +147,7 @@ void BodyCoupling::endIteration(const core::TimeStep&, flow::Residuals&) {
     acceleration_ = cn_.acceleration();
     statePrev_ = state_;
     state_ = cn_.accept();
-    fluid_ = relax_.current();
+    fluid_ = movedByItsLoads(spec_.constraints) ? relax_.current() : raw_;
     maxSpeed_ = std::max(maxSpeed_, state_.linearVelocity.norm());
     maxDisplacement_ =
         std::max(maxDisplacement_, (state_.position - spec_.initial.position).norm());

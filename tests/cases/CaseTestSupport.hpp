@@ -1,6 +1,7 @@
 #pragma once
 // Runs the `freerun` executable like a user would and reads back what it wrote.
 
+#include "postproc/Oscillation.hpp"
 #include "solver/io/Csv.hpp"
 #include "solver/io/Json.hpp"
 
@@ -100,6 +101,20 @@ inline std::string replaceFirst(std::string s, const std::string& a, const std::
 
 inline std::string caseDeck(const std::string& name) {
     return std::string(FREERUN_SOURCE_DIR) + "/cases/" + name + "/case.yaml";
+}
+
+/// The vortex shedding of a cylinder deck's run (D = 1 m, U = 1 m/s, force group "cylinder"):
+/// its forces.csv's lift and drag coefficients over whole lift periods after `from` (s), as
+/// `freerun shedding` analyses them (postproc::analyseShedding).
+inline postproc::Shedding cylinderShedding(const std::filesystem::path& dir, double from) {
+    const io::CsvTable f = io::readCsv(dir / "forces.csv");
+    std::vector<double> t, cd, cl;
+    for (const auto& row : f.rows) {
+        t.push_back(row[f.column("time")]);
+        cd.push_back(row[f.column("cylinder_Cx")]);
+        cl.push_back(row[f.column("cylinder_Cy")]);
+    }
+    return postproc::analyseShedding(t, cl, cd, from, 1.0, 1.0);
 }
 
 /// The ITTC-57 model-ship correlation line, C_F = 0.075 / (log10 Re - 2)^2 (ITTC

@@ -335,3 +335,33 @@ TEST(Bodies, UnconvergedCouplingExits3WithTheBodyState) {
     const auto s = readJson(file.parent_path() / "results" / "summary.json");
     EXPECT_EQ(s.at("status").get<std::string>(), "diverged");
 }
+
+// A towed body (every DOF fixed or prescribed) moves the same whatever its loads, so its
+// steps have no coupling to converge: the coasting cylinder towed at 0.1 m/s with one outer
+// iteration a step must run (it stopped at step 1, "the coupling did not converge", before
+// BodyCoupling knew), move exactly as prescribed and report the fluid's drag unrelaxed.
+TEST(Bodies, TowedBodyNeedsNoCouplingIterations) {
+    std::string deck = kCoasting;
+    deck = replaceFirst(deck, "  outer_correctors: 20\n  outer_tolerance: 1e-9\n",
+                        "  outer_correctors: 1\n");
+    deck = replaceFirst(deck, "    dof: {heave: fixed, roll: fixed, pitch: fixed}\n",
+                        "    dof: {surge: prescribed, sway: fixed, heave: fixed, roll: fixed, "
+                        "pitch: fixed, yaw: fixed}\n"
+                        "    prescribed: {surge: {table: towing.csv}}\n");
+    const fs::path file = writeDeck("towed", deck);
+    writeFile(file.parent_path() / "towing.csv", "time,velocity\n0,0.1\n1,0.1\n");
+    const auto r = runFreerun("run " + file.string() + " --threads 1");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const auto m = freerun::io::readCsv(file.parent_path() / "results" / "motion.csv");
+    ASSERT_EQ(m.rows.size(), 10u);
+    double dx = 0;
+    for (const auto& row : m.rows) {
+        dx = std::max(dx, std::abs(row[m.column("x")] - 0.1 * row[m.column("time")]));
+        EXPECT_EQ(row[m.column("coupling_residual")], 0);
+    }
+    std::printf("towed cylinder: x off 0.1 t by at most %.2e m; X_fluid %.4e N at t = 0.5 s\n", dx,
+                m.rows.back()[m.column("X_fluid")]);
+    EXPECT_LT(dx, 1e-14);
+    // the drag, against the motion (once the impulsive start's pressure pulse has passed)
+    EXPECT_LT(m.rows.back()[m.column("X_fluid")], 0);
+}

@@ -33,26 +33,6 @@ namespace {
 
 const std::string kMesh = " --set mesh.cells_around=96 --set mesh.cells_radial=64";
 
-struct Signals {
-    std::vector<double> t, cd, cl;
-};
-
-Signals readForces(const fs::path& dir) {
-    const io::CsvTable f = io::readCsv(dir / "forces.csv");
-    Signals s;
-    for (const auto& row : f.rows) {
-        s.t.push_back(row[f.column("time")]);
-        s.cd.push_back(row[f.column("cylinder_Cx")]);
-        s.cl.push_back(row[f.column("cylinder_Cy")]);
-    }
-    return s;
-}
-
-postproc::Shedding shedding(const fs::path& dir, double from) {
-    const Signals s = readForces(dir);
-    return postproc::analyseShedding(s.t, s.cl, s.cd, from, 1.0, 1.0);
-}
-
 // The developed shedding at t = 100 s (checkpoint.h5 in the returned folder), run once.
 const fs::path& developed() {
     static const fs::path dir = [] {
@@ -84,7 +64,7 @@ Restart restartAt(double maxCourant, int outer, const std::string& name) {
         " --set output.directory=" + d.string() + " --restart " + (d / "start.h5").string());
     EXPECT_EQ(r.exitCode, 0) << r.output;
     Restart out;
-    out.shedding = shedding(d, 100);
+    out.shedding = cylinderShedding(d, 100);
     // the Courant number of each step against the target, once the step has adapted from
     // the checkpoint's (10 steps), and before the last 20 steps: those are planned to land
     // on t = 120 s in equal steps, which keep their size while the Courant number of the
@@ -100,7 +80,7 @@ Restart restartAt(double maxCourant, int outer, const std::string& name) {
 } // namespace
 
 TEST(CylinderRe100, SheddingAgainstTheLiterature) {
-    const postproc::Shedding s = shedding(developed(), 60);
+    const postproc::Shedding s = cylinderShedding(developed(), 60);
     std::printf("cylinder Re 100 on 96 x 64, dt 0.05 s: St %.4f (%+.2f %% from 0.164), mean Cd "
                 "%.4f (%+.2f %% from 1.35), Cl amplitude %.4f over %d periods\n",
                 s.strouhal, 100 * (s.strouhal / 0.164 - 1), s.drag.mean,

@@ -31,14 +31,7 @@ postproc::Shedding runCase(const std::string& name, const std::string& options) 
     const auto r = runFreerun("run " + caseDeck("cylinder-re100") + " " + options +
                               " --set output.directory=" + d.string());
     EXPECT_EQ(r.exitCode, 0) << r.output;
-    const io::CsvTable f = io::readCsv(d / "forces.csv");
-    std::vector<double> t, cd, cl;
-    for (const auto& row : f.rows) {
-        t.push_back(row[f.column("time")]);
-        cd.push_back(row[f.column("cylinder_Cx")]);
-        cl.push_back(row[f.column("cylinder_Cy")]);
-    }
-    return postproc::analyseShedding(t, cl, cd, 70, 1.0, 1.0);
+    return cylinderShedding(d, 70);
 }
 
 struct OpenFoam {

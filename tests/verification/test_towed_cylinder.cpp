@@ -11,7 +11,8 @@
 // because the impulsive start is not solenoidal: the conservative convection sum_f F_f U_f
 // of the two frames differs by U_frame sum_f F_f, large only until the pressure has made the
 // flux divergence-free (the difference scales with the frame speed: 4e-7 at 1 mm/s). The
-// issue's Re 100 version (Cd and St of the shedding within 0.5 %) is still to come.
+// issue's Re 100 version (Cd and St of the shedding within 0.5 %) is test_towed_cylinder_re100
+// (label slow): St and mean Cd agree to 3e-7.
 #include "../verification/FlowTestSupport.hpp"
 
 #include "solver/flow/Forces.hpp"
