@@ -94,7 +94,8 @@ flow::FlowSettings sphereFlow(double nu, double outerTolerance) {
     return s;
 }
 
-/// The sphere free in surge only, at rest at `centre`, with the fluid at rest on the far field.
+/// The sphere free in surge only (or as `constraints` say), at rest at `centre`, with the fluid at
+/// rest on the far field.
 struct CoupledSphere {
     mesh::Mesh m = test::smallSphereGrid(24, 12);
     flow::IncompressibleFlow fl;
@@ -102,8 +103,10 @@ struct CoupledSphere {
     std::optional<coupling::BodyCoupling> body;
     std::optional<flow::FlowDriver> driver;
 
-    CoupledSphere(double nu, double outerTolerance, double mass,
-                  std::shared_ptr<const motion::LoadTerm> load)
+    CoupledSphere(
+        double nu, double outerTolerance, double mass, std::shared_ptr<const motion::LoadTerm> load,
+        motion::Constraints constraints = motion::Constraints::onlyFree({motion::Dof::surge}),
+        const std::string& relaxation = "aitken")
         : fl(m, sphereFlow(nu, outerTolerance)), meshMotion(m) {
         const std::size_t hull = static_cast<std::size_t>(m.patchIndex("hull"));
         fl.U.setPatch(hull, BcKind::fixedValue, Vec3::Zero());
@@ -116,9 +119,9 @@ struct CoupledSphere {
         spec.mass.mass = mass;
         spec.mass.inertiaCg = motion::Mat3::Identity() * 0.4 * mass * R * R;
         spec.initial.position = centre;
-        spec.constraints = motion::Constraints::onlyFree({motion::Dof::surge});
+        spec.constraints = std::move(constraints);
         spec.applied = {{"load", std::move(load)}};
-        spec.relaxation = coupling::RelaxationSettings::fromName("aitken", 0.5);
+        spec.relaxation = coupling::RelaxationSettings::fromName(relaxation, 0.5);
         spec.buoyancy = false;
         body.emplace(fl, meshMotion, std::move(spec));
         driver.emplace(fl);
@@ -171,6 +174,64 @@ void checkRelease(double massRatio) {
         const double d1 = r.a[n] - r.a[n - 1], d0 = r.a[n - 1] - r.a[n - 2];
         EXPECT_FALSE(d1 * d0 < 0 && std::abs(d1) > std::abs(d0)) << "step " << n;
     }
+}
+
+// (b) The light sphere (m/(rho V) = 0.1) free in all six DOFs, pushed by F = 0.01 N along
+//     (1, 1, 1)/sqrt(3) at a point 0.25 m above its centre (a torque r x F): its
+//     translational a(0+) along F within 3 % of F/(m + rho V/2) and within 1 deg of F's
+//     direction (the mesh is a hull of revolution about x: sway and heave see slightly other
+//     cells than surge), its angular acceleration at most the rigid body's |r x F|/I (the
+//     viscous torque of the Stokes layer resists) and about F's torque axis, the coupling
+//     converged in every step, no growing alternation in either. IQN-ILS: one matrix
+//     for the six DOFs' different added masses (Aitken's single factor took 24-30 outer
+//     iterations a step, IQN-ILS 16-27). Measured: a(0+) -0.26 %, 0.157 deg off F; angular
+//     a(0+) 0.942 of |r x F|/I, 0.009 deg off its axis; <= 27 outer iterations, coupling
+//     residual <= 6.4e-10.
+TEST(AddedMassSphere, LightBodyFreeInEveryDofIsStable) {
+    const double mass = 0.1 * V, F = 0.01, I = 0.4 * mass * R * R;
+    const Vec3 dir = Vec3(1, 1, 1).normalized(), r(0, 0, 0.25);
+    CoupledSphere s(1e-4, 1e-9, mass,
+                    std::make_shared<const motion::PointForce>(
+                        motion::PointForce::constant(F * dir, motion::ForceFrame::earth, r)),
+                    motion::Constraints(), "iqn-ils");
+    std::vector<double> a, alpha;
+    bool converged = true;
+    int iterations = 0;
+    double residual = 0, angle = 0, axisAngle = 0;
+    const Vec3 torque = r.cross(F * dir);
+    for (int n = 0; n < 12; ++n) {
+        const flow::StepResult st = s.driver->step(0.01);
+        converged = converged && st.converged;
+        iterations = std::max(iterations, s.body->iterations());
+        residual = std::max(residual, s.body->residual());
+        const motion::Vector6 acc = s.body->acceleration();
+        const Vec3 lin = acc.head<3>(), ang = acc.tail<3>();
+        a.push_back(lin.dot(dir));
+        alpha.push_back(ang.norm());
+        if (n == 0) {
+            angle = std::acos(std::min(1.0, lin.normalized().dot(dir))) * 180 / M_PI;
+            axisAngle =
+                std::acos(std::min(1.0, ang.normalized().dot(torque.normalized()))) * 180 / M_PI;
+        }
+    }
+    const double expected = F / (mass + 0.5 * V), rigid = torque.norm() / I;
+    std::printf("m/(rho V) = 0.1, all DOFs free: a(0+) along F %+.2f %% of F/(m + rho V/2), "
+                "%.3f deg off F; angular a(0+) %.4f rad/s^2 = %.3f of |r x F|/I, %.3f deg off "
+                "its axis; <= %d outer iterations, coupling residual <= %.1e\n",
+                100 * (a.front() / expected - 1), angle, alpha.front(), alpha.front() / rigid,
+                axisAngle, iterations, residual);
+    EXPECT_NEAR(a.front(), expected, 0.03 * expected);
+    EXPECT_LT(angle, 1.0);
+    EXPECT_LT(alpha.front(), rigid);
+    EXPECT_GT(alpha.front(), 0.0);
+    EXPECT_LT(axisAngle, 1.0);
+    EXPECT_TRUE(converged);
+    EXPECT_LT(residual, 1e-8);
+    for (const auto* h : {&a, &alpha})
+        for (std::size_t n = 2; n < h->size(); ++n) {
+            const double d1 = (*h)[n] - (*h)[n - 1], d0 = (*h)[n - 1] - (*h)[n - 2];
+            EXPECT_FALSE(d1 * d0 < 0 && std::abs(d1) > std::abs(d0)) << "step " << n;
+        }
 }
 
 TEST(AddedMassSphere, NeutralBodyStartsWithHalfTheDisplacedMass) {
