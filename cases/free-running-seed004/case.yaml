@@ -1,7 +1,8 @@
 # Seed 004 sub-project 3.3: the 0.8 m ellipsoid AUV released from rest in still water, all
 # six DOFs free, pushed by a virtual disk at its tail giving 100 N after a ramp, under its
 # weight, its buoyancy and the fluid's forces, 20 m deep in the hydrostatic far field of the
-# sub-project (297525 Pa at the top for rho = 1000). Seed 004: m = 2 kg, I_long = 0.439,
+# sub-project (its reference, 297525 Pa absolute at 20 m depth for rho = 1000: the body's
+# centre here). Seed 004: m = 2 kg, I_long = 0.439,
 # I_trans = 3.210 kg m^2; release 0.01 s, ramp 0.02 s, dt 0.001 s (sec. 2.4). Assumed:
 # diameter 0.12 m (the seed gives the length only), the CG at the centre of buoyancy. With
 # these the body is light (buoyancy 58 N against a weight of 19.6 N), so it rises as it
