@@ -120,17 +120,15 @@ makeCheckpoint(const flow::IncompressibleFlow& fl, turbulence::TurbulenceModel* 
     d.arrays["phi_old"] = scalars("phi_old", st.phiOld);
     d.arrays["phi_old_old"] = scalars("phi_old_old", st.phiOldOld);
     d.arrays["grad_p"] = vectors("grad_p", st.gradP);
-    // the momentum sources' states (not mesh data: the same on every rank)
-    for (const auto& src : c.sources) {
-        const std::vector<double> v = src->state();
-        if (!v.empty()) d.arrays["source_" + src->name()] = {1, v, CheckpointIndex::global};
-    }
-    if (body)
-        d.arrays["body_" + body->name()] = {1, body->checkpointState(), CheckpointIndex::global};
+    // the states of the sources, the body and its controllers (not mesh data: the same on
+    // every rank)
+    auto global = [&](const std::string& dataset, std::vector<double> v) {
+        if (!v.empty()) d.arrays[dataset] = {1, std::move(v), CheckpointIndex::global};
+    };
+    for (const auto& src : c.sources) global("source_" + src->name(), src->state());
+    if (body) global("body_" + body->name(), body->checkpointState());
     if (controllers)
-        for (const auto& k : *controllers)
-            d.arrays["controller_" + k->name()] = {1, k->checkpointState(),
-                                                   CheckpointIndex::global};
+        for (const auto& k : *controllers) global("controller_" + k->name(), k->checkpointState());
     // the size of the last step: the next step's BDF2 coefficients and adaptive size
     if (c.transient) d.arrays["last_step"] = scalars("last_step", {st.lastStep});
     if (tm) {

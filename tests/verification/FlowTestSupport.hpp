@@ -66,6 +66,36 @@ inline mesh::Mesh smallSphereGrid(int cellsAround, int cellsAlong) {
     return mesh::makeHullOfRevolution(spec);
 }
 
+/// The added-mass tests' flow about smallSphereGrid: PIMPLE with BDF2, up to 30 outer
+/// iterations unrelaxed (the pressure answers the body at once), Gauss gradients (curved
+/// wall layers, docs/meshing.md); the fluid at rest on the hull and the far field.
+inline flow::FlowSettings sphereFlow(double nu, double outerTolerance) {
+    flow::FlowSettings s;
+    s.nu = nu;
+    s.algorithm = flow::Algorithm::pimple;
+    s.timeScheme = core::TimeScheme::bdf2;
+    s.outerCorrectors = 30;
+    s.innerCorrectors = 2;
+    s.outerTolerance = outerTolerance;
+    s.alphaU = 1;
+    s.alphaP = 1;
+    s.gradient = core::GradientMethod::gauss;
+    s.convectionGradient = core::GradientMethod::gauss;
+    return s;
+}
+
+/// The hull and the far field of smallSphereGrid at rest (the hull's velocity is set by the
+/// motion after this), then initialised; returns the hull patch.
+inline std::size_t stillFluidAroundSphere(flow::IncompressibleFlow& fl) {
+    const mesh::Mesh& m = fl.mesh();
+    const auto hull = static_cast<std::size_t>(m.patchIndex("hull"));
+    fl.U.setPatch(hull, core::BcKind::fixedValue, Vec3::Zero());
+    fl.U.setPatch(static_cast<std::size_t>(m.patchIndex("farfield")), core::BcKind::fixedValue,
+                  Vec3::Zero());
+    fl.initialise();
+    return hull;
+}
+
 /// sqrt( sum V |e|^2 / sum V ) of a per-cell error.
 inline double l2Norm(const mesh::Mesh& m, const std::function<double(Label)>& errSq) {
     double s = 0, v = 0;

@@ -70,7 +70,6 @@
 #include <optional>
 
 using namespace freerun;
-using core::BcKind;
 using test::Vec3;
 
 namespace {
@@ -78,21 +77,6 @@ namespace {
 constexpr double R = 0.5;                          // m
 constexpr double V = 4.0 / 3.0 * M_PI * R * R * R; // m^3
 const Vec3 centre(0.5, 0, 0);                      // of the sphere in the mesh as built
-
-flow::FlowSettings sphereFlow(double nu, double outerTolerance) {
-    flow::FlowSettings s;
-    s.nu = nu;
-    s.algorithm = flow::Algorithm::pimple;
-    s.timeScheme = core::TimeScheme::bdf2;
-    s.outerCorrectors = 30;
-    s.innerCorrectors = 2;
-    s.outerTolerance = outerTolerance;
-    s.alphaU = 1; // unrelaxed outer iterations: the pressure answers the body at once
-    s.alphaP = 1;
-    s.gradient = core::GradientMethod::gauss; // curved wall layers (see the header)
-    s.convectionGradient = core::GradientMethod::gauss;
-    return s;
-}
 
 /// The sphere free in surge only (or as `constraints` say), at rest at `centre`, with the fluid at
 /// rest on the far field.
@@ -107,12 +91,8 @@ struct CoupledSphere {
         double nu, double outerTolerance, double mass, std::shared_ptr<const motion::LoadTerm> load,
         motion::Constraints constraints = motion::Constraints::onlyFree({motion::Dof::surge}),
         const std::string& relaxation = "aitken")
-        : fl(m, sphereFlow(nu, outerTolerance)), meshMotion(m) {
-        const std::size_t hull = static_cast<std::size_t>(m.patchIndex("hull"));
-        fl.U.setPatch(hull, BcKind::fixedValue, Vec3::Zero());
-        fl.U.setPatch(static_cast<std::size_t>(m.patchIndex("farfield")), BcKind::fixedValue,
-                      Vec3::Zero());
-        fl.initialise();
+        : fl(m, test::sphereFlow(nu, outerTolerance)), meshMotion(m) {
+        const std::size_t hull = test::stillFluidAroundSphere(fl);
         coupling::BodySpec spec;
         spec.name = "sphere";
         spec.patches = {hull};

@@ -53,7 +53,6 @@
 #include <cstdio>
 
 using namespace freerun;
-using core::BcKind;
 using test::Vec3;
 
 namespace {
@@ -65,23 +64,8 @@ TEST(AddedMassSphere, OscillatingSphereHasStokesAddedMass) {
     const double CaStokes = 0.5 + 2.25 * delta / R, cStokes = 6 * M_PI * nu * R * (1 + R / delta);
 
     mesh::Mesh m = test::smallSphereGrid(32, 16);
-    flow::FlowSettings s;
-    s.nu = nu;
-    s.algorithm = flow::Algorithm::pimple;
-    s.timeScheme = core::TimeScheme::bdf2;
-    s.outerCorrectors = 30;
-    s.innerCorrectors = 2;
-    s.outerTolerance = 1e-4;
-    s.alphaU = 1;
-    s.alphaP = 1;
-    s.gradient = core::GradientMethod::gauss;
-    s.convectionGradient = core::GradientMethod::gauss;
-    flow::IncompressibleFlow fl(m, s);
-    const std::size_t hull = static_cast<std::size_t>(m.patchIndex("hull"));
-    fl.U.setPatch(hull, BcKind::fixedValue, Vec3::Zero());
-    fl.U.setPatch(static_cast<std::size_t>(m.patchIndex("farfield")), BcKind::fixedValue,
-                  Vec3::Zero());
-    fl.initialise();
+    flow::IncompressibleFlow fl(m, test::sphereFlow(nu, 1e-4));
+    const std::size_t hull = test::stillFluidAroundSphere(fl);
 
     mesh::RigidMeshMotion motion(m);
     flow::MovingMesh moving(fl, motion,
@@ -119,7 +103,7 @@ TEST(AddedMassSphere, OscillatingSphereHasStokesAddedMass) {
             Fu += F[i] * u[i];
             uu += u[i] * u[i];
         }
-        return std::pair{-Fa / (aa * s.density * V), -Fu / uu};
+        return std::pair{-Fa / (aa * fl.settings().density * V), -Fu / uu};
     };
     const auto [Ca1, c1] = coefficients(0);
     const auto [Ca, c] = coefficients(1);
