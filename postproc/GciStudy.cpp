@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <fstream>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 
 namespace freerun::postproc {
@@ -115,7 +116,8 @@ SummaryGrid readSummaryGrid(const std::filesystem::path& file, std::string_view 
         throw GciError(name + ": " + e.what() + " (expected " + what + ")");
     }
     SummaryGrid g;
-    g.phi = numberAt(doc, keyPath, name);
+    g.phi =
+        keyPath.empty() ? std::numeric_limits<double>::quiet_NaN() : numberAt(doc, keyPath, name);
     g.cells = numberAt(doc, "cells", name);
     if (!(g.cells >= 1.0) || g.cells != std::floor(g.cells))
         fail(name, "cells", str(g.cells), "a whole number of cells >= 1");
@@ -130,6 +132,21 @@ SummaryGrid readSummaryGrid(const std::filesystem::path& file, std::string_view 
         g.volume = numberAt(doc, volumeKey, name);
         if (!(*g.volume > 0.0)) fail(name, volumeKey, str(*g.volume), "a total volume > 0");
     }
+    return g;
+}
+
+GciGrid gciGridOf(const SummaryGrid& s, const std::string& file, int dimension,
+                  std::optional<double> volume, std::string_view remedy) {
+    if (!volume && !s.volume)
+        throw GciError(file +
+                       ": found no key 'volume' (nor 'volume_integrals.volume'), expected the "
+                       "total volume for h = (V/N)^(1/dimension)" +
+                       std::string(remedy));
+    GciGrid g;
+    g.phi = s.phi;
+    g.cells = s.cells;
+    g.source = file;
+    g.h = representativeCellSize(volume ? *volume : *s.volume, s.cells, dimension);
     return g;
 }
 

@@ -28,8 +28,16 @@ struct SummaryGrid {
 double numberAt(const io::Json& doc, std::string_view keyPath, const std::string& file);
 
 /// Reads `file` (a summary.json); throws GciError when it is missing, is not JSON, or lacks
-/// a number at `keyPath` or a cell count.
+/// a number at `keyPath` or a cell count. An empty `keyPath` reads the grid alone (cells and
+/// volume; phi is then NaN), for a quantity computed elsewhere from the runs on that grid.
 SummaryGrid readSummaryGrid(const std::filesystem::path& file, std::string_view keyPath);
+
+/// The grid of a study that `s` (read from `file`) describes: its phi, cells, `file` as the
+/// source and h = (V/N)^(1/dimension), with V = `volume` when given, else the summary's.
+/// Throws GciError naming the file when neither gives V; `remedy` ends that message (the
+/// options that would give one, e.g. "; or give --volume V").
+GciGrid gciGridOf(const SummaryGrid& s, const std::string& file, int dimension,
+                  std::optional<double> volume = std::nullopt, std::string_view remedy = {});
 
 /// Every field of the result (relative errors and GCI as fractions; NaN as null), with the
 /// quantity's name and the method's reference.

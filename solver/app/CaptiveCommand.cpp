@@ -1,18 +1,22 @@
 #include "CaptiveCommand.hpp"
 #include "ChildRun.hpp"
 
+#include "postproc/CaptiveGci.hpp"
 #include "postproc/CaptiveRegression.hpp"
 #include "postproc/GciStudy.hpp"
 #include "solver/io/AtomicFile.hpp"
 #include "solver/io/Csv.hpp"
 #include "solver/io/Deck.hpp"
 #include "solver/io/Json.hpp"
+#include "solver/run/CaseSetup.hpp"
 #include "solver/run/PythonScript.hpp"
 
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 namespace freerun::app {
@@ -43,7 +47,8 @@ options:
   --np N        each run on N MPI ranks (as freerun run --np N)
   --threads T   OpenMP threads per rank of each run
   --output DIR  the tests' folder (default: captive/ beside the deck's output directory)
-  --fit-only    no runs: fit the summary.json files the runs left in DIR
+  --fit-only    no runs: fit the summary.json files the runs left in DIR (DIR/grid1..3
+                with captive.grids)
   --set k=v     a deck override for every run (repeatable), as for freerun run
 
 writes DIR/captive.csv (one row per run: kind, beta_deg, R_m, U, u', v', r', X', Y', N' and
@@ -52,8 +57,21 @@ equation R^2 and n), DIR/vehicle-derivatives.yaml (a `derivatives:` block for a 
 file of freerun manoeuvre), and DIR/captive_arm.png, DIR/captive_drift.png
 (postproc/plot_captive.py; skipped with a message without Python's matplotlib).
 
+grid study: with `captive.grids` (three lists of deck overrides in --set form, finest
+first, e.g. ["mesh.cells_around=16", "mesh.cells_along=24"]) the matrix runs on each grid
+into DIR/grid1, DIR/grid2, DIR/grid3 (each with the files above; the command line's --set
+apply after the grid's). Each grid's mesh is built first: the grids must differ and have
+fewer cells from grid 1 to grid 3. Then the GCI of every derivative (Celik et al. 2008, as
+freerun gci computes it; h = (V/N)^(1/D) from the cells and volume of each grid's first
+run, D = captive.grid_dimension) goes to DIR/derivatives_gci.json (per derivative the
+three values and every number of the procedure) and DIR/derivatives_gci.csv (derivative,
+phi1, phi2, phi3, p, phi_ext21, gci_fine21_percent, convergence); DIR/derivatives.json and
+DIR/vehicle-derivatives.yaml are grid 1's. A derivative without a GCI (divergent,
+degenerate) is listed with its convergence type and null (nan in the CSV).
+
 exit codes: 0 all runs and the fit succeeded, 2 bad input (deck, options, a matrix that
-            cannot give every derivative), else the exit code of the first run that failed
+            cannot give every derivative, grids that are not three different ones
+            ordered fine to coarse), else the exit code of the first run that failed
 )";
 }
 
@@ -258,6 +276,233 @@ void writeCaptiveCsv(const fs::path& file, const std::vector<postproc::CaptiveRu
     });
 }
 
+// ---- the grid study (captive.grids) ----
+
+/// One grid of the study, or the deck as it is without captive.grids: its deck, the overrides
+/// every run of it gets, the folder and the runs; the fit once they are done.
+struct CaptiveGrid {
+    std::string label; ///< "grid 2"; empty without a study
+    io::Deck deck;
+    std::vector<std::string> sets; ///< the grid's overrides, then the command line's
+    fs::path dir;
+    std::vector<CaptiveCase> cases;
+    double length = 0, density = 0;
+    std::optional<postproc::CaptiveFit> fit;
+    postproc::CaptiveFitSource source;
+};
+
+/// "deck.yaml:12:5: captive.grids": where a message about the study points.
+std::string located(const io::Deck& deck, const io::DeckNode& n) {
+    return deck.file().string() + ":" + std::to_string(n.line()) + ":" +
+           std::to_string(n.column()) + ": " + n.path();
+}
+
+// Grid i's overrides, then the command line's (which, as for every run, have the last word),
+// and the deck they give. A refusal points at the override in the deck file that caused it
+// (the deck loader can only name the override's text), else at the grid.
+std::pair<io::Deck, std::vector<std::string>> loadGrid(const io::Deck& base, const CaptiveArgs& a,
+                                                       std::size_t i) {
+    const io::DeckNode grid = base.root()["captive"]["grids"].at(i);
+    const std::vector<std::string> overrides = grid.strings();
+    for (std::size_t j = 0; j < overrides.size(); ++j) {
+        const std::string key = overrides[j].substr(0, overrides[j].find('='));
+        // the matrix and its fit must be the same on every grid, or the GCI compares
+        // different tests
+        if (key == "captive" || key.rfind("captive.", 0) == 0)
+            throw grid.at(j).error("the override '" + overrides[j] + "'",
+                                   "overrides of the mesh (or solver) keys: the captive section "
+                                   "is the same on every grid");
+    }
+    std::vector<std::string> sets = overrides;
+    sets.insert(sets.end(), a.sets.begin(), a.sets.end());
+    try {
+        return {io::Deck::load(a.deck, sets), sets};
+    } catch (const io::DeckError& e) {
+        for (std::size_t j = 0; j < overrides.size(); ++j)
+            if (e.source() == "--set " + overrides[j])
+                throw grid.at(j).error("the override '" + overrides[j] + "' (" + e.keyPath() +
+                                           ": found " + e.found() + ")",
+                                       e.expected());
+        throw grid.error("grid " + std::to_string(i + 1) + "'s overrides, with which " + e.what(),
+                         "overrides that give a valid deck");
+    }
+}
+
+// Two grids with the same resolved deck are one grid twice. Fine to coarse by the cell counts
+// of the meshes, built (not run) here, so that a grid that cannot be meshed, or a mix-up of
+// the order, is refused before hours of runs rather than after them.
+void checkGrids(const std::vector<CaptiveGrid>& grids, const io::DeckNode& node, bool buildMeshes) {
+    for (std::size_t i = 0; i < grids.size(); ++i)
+        for (std::size_t j = i + 1; j < grids.size(); ++j)
+            if (grids[i].deck.resolvedYaml() == grids[j].deck.resolvedYaml())
+                throw node.at(j).error("grid " + std::to_string(j + 1) +
+                                           ", which gives the same deck as grid " +
+                                           std::to_string(i + 1),
+                                       "three different grids, finest first");
+    if (!buildMeshes) return; // --fit-only: the summaries' cell counts are checked instead
+    std::vector<long long> cells;
+    for (std::size_t i = 0; i < grids.size(); ++i) {
+        try {
+            cells.push_back(run::buildMesh(grids[i].deck, {}, run::MeshUse::meshOnly)->nCells);
+        } catch (const io::DeckError& e) {
+            throw CaptiveError(located(grids[i].deck, node.at(i)) + ": grid " +
+                               std::to_string(i + 1) + "'s mesh: " + e.what());
+        }
+        if (i > 0 && cells[i] >= cells[i - 1])
+            throw node.error("grid " + std::to_string(i + 1) + " with " + std::to_string(cells[i]) +
+                                 " cells after grid " + std::to_string(i) + " with " +
+                                 std::to_string(cells[i - 1]),
+                             "the grids ordered fine to coarse (fewer cells from grid 1 to 3)");
+    }
+}
+
+// ---- one grid's matrix ----
+
+// The runs of `deck`'s matrix into `dir`, every one checked: the matrix gives every
+// derivative, and each run's deck (the grid's `sets`, then the run's) loads.
+CaptiveGrid planGrid(const io::Deck& deck, std::vector<std::string> sets, const fs::path& dir,
+                     std::string label) {
+    CaptiveGrid g{.label = std::move(label),
+                  .deck = deck,
+                  .sets = std::move(sets),
+                  .dir = dir,
+                  .cases = captiveCases(deck, dir),
+                  .length = referenceLength(deck),
+                  .density = deck.root()["fluid"]["density"].number(),
+                  .fit = std::nullopt, // until the runs are done
+                  .source = {}};
+    if (g.cases.empty())
+        throw CaptiveError("captive: found no runs, expected drift_angles or arm.radii");
+    const auto model = postproc::parseCaptiveModel(deck.root()["captive"]["model"].string());
+    // the matrix must determine every derivative: fit the kinematics with no forces
+    {
+        std::vector<postproc::CaptivePoint> points;
+        for (const auto& k : g.cases)
+            points.push_back(postproc::toPrime(k.run, g.length, g.density));
+        try {
+            (void)postproc::fitCaptiveDerivatives(points, model);
+        } catch (const std::invalid_argument& e) {
+            throw CaptiveError(std::string("captive: the test matrix cannot give every "
+                                           "derivative of the ") +
+                               std::string(postproc::toString(model)) + " model: " + e.what() +
+                               " (add drift angles, or arm radii and drift angles)");
+        }
+    }
+    const std::string prefix = g.label.empty() ? "" : g.label + ", ";
+    for (auto& k : g.cases) {
+        std::vector<std::string> runSets = g.sets;
+        runSets.insert(runSets.end(), k.sets.begin(), k.sets.end());
+        try {
+            (void)io::Deck::load(deck.file(), runSets);
+        } catch (const io::DeckError& e) {
+            throw CaptiveError(prefix + "run " + k.name + ": " + e.what());
+        }
+        k.sets = std::move(runSets);
+    }
+    return g;
+}
+
+// Runs the grid's matrix one run after the other (none with --fit-only), reads the loads and
+// fits them; 0, or the exit code of the run that failed (captive.csv keeps those before it).
+int runGrid(CaptiveGrid& g, const CaptiveArgs& a, const fs::path& self, std::ostream& out,
+            std::ostream& err) {
+    const io::DeckNode c = g.deck.root()["captive"];
+    const std::string group = c["force_group"].string();
+    const auto model = postproc::parseCaptiveModel(c["model"].string());
+    const std::string tag = "freerun captive: " + (g.label.empty() ? "" : g.label + ": ");
+    fs::create_directories(g.dir);
+    const fs::path csv = g.dir / "captive.csv";
+    std::vector<postproc::CaptiveRun> done;
+    out << tag << g.cases.size() << " runs, results in " << g.dir.string() << "\n";
+    for (std::size_t i = 0; i < g.cases.size(); ++i) {
+        CaptiveCase& k = g.cases[i];
+        if (!a.fitOnly) {
+            if (stopRequested()) {
+                err << tag << "interrupted before run " << k.name << "\n";
+                return 4;
+            }
+            out << tag << "[" << i + 1 << "/" << g.cases.size() << "] " << k.name << "\n";
+            std::vector<std::string> run{"run", a.deck};
+            for (const auto& s : k.sets) run.insert(run.end(), {"--set", s});
+            if (a.np > 0) run.insert(run.end(), {"--np", std::to_string(a.np)});
+            if (a.threads > 0) run.insert(run.end(), {"--threads", std::to_string(a.threads)});
+            const int code = runChild(self, run, out);
+            if (code != 0) {
+                err << tag << "run " << k.name << " failed with exit code " << code
+                    << exitMeaning(code) << "; " << csv.string() << " keeps the runs before it\n";
+                return code;
+            }
+        }
+        readLoads(g.dir / k.name / "summary.json", group, k.run);
+        done.push_back(k.run);
+        writeCaptiveCsv(csv, done, g.length, g.density);
+        out << tag << k.name << ": X = " << io::formatNumber(k.run.X)
+            << " N, Y = " << io::formatNumber(k.run.Y) << " N, N = " << io::formatNumber(k.run.N)
+            << " N m\n";
+    }
+
+    std::vector<postproc::CaptivePoint> points;
+    for (const auto& r : done) points.push_back(postproc::toPrime(r, g.length, g.density));
+    g.fit = postproc::fitCaptiveDerivatives(points, model);
+    g.source.description = "freerun captive " + g.deck.file().string() + ", " + csv.string();
+    g.source.length = g.length;
+    postproc::writeDerivativesJson(g.dir / "derivatives.json", *g.fit, g.source);
+    postproc::writeVehicleFragment(g.dir / "vehicle-derivatives.yaml", *g.fit, g.source);
+    for (const auto& e : g.fit->equations) {
+        out << tag << postproc::toString(e.equation) << "' fit, n = " << e.fit.n
+            << ", R^2 = " << io::formatNumber(e.fit.rSquared) << ":";
+        for (const auto& d : e.derivatives)
+            out << " " << d.name << " = " << io::formatNumber(d.value) << " +- "
+                << io::formatNumber(d.standardError);
+        out << "\n";
+    }
+    const fs::path log = g.dir / "plot.log";
+    const std::string failed =
+        run::runPythonScript(run::postprocScript("plot_captive.py"),
+                             {csv.string(), "--title",
+                              g.deck.root()["case"].string() + ": captive tests" +
+                                  (g.label.empty() ? "" : " (" + g.label + ")")},
+                             log);
+    if (failed.empty()) fs::remove(log);
+    out << tag << "wrote " << csv.string() << ", derivatives.json, "
+        << "vehicle-derivatives.yaml"
+        << (failed.empty() ? " and the plots" : "; plots skipped: " + failed) << "\n";
+    return 0;
+}
+
+// The GCI of every derivative from the three grids' fits, h from the cells and volume in the
+// summary.json of each grid's first run; then DIR/derivatives.json and vehicle-derivatives.yaml
+// are grid 1's, where a script finds them without a study.
+void writeGridStudy(const std::vector<CaptiveGrid>& grids, const io::Deck& deck,
+                    const fs::path& dir, std::ostream& out) {
+    const io::DeckNode c = deck.root()["captive"];
+    const int dimension = c["grid_dimension"].integer();
+    std::array<postproc::GciGrid, 3> h;
+    std::array<postproc::CaptiveFit, 3> fits;
+    std::vector<postproc::DerivativeGci> gci;
+    try {
+        for (std::size_t i = 0; i < 3; ++i) {
+            const fs::path summary = grids[i].dir / grids[i].cases.front().name / "summary.json";
+            h[i] = postproc::gciGridOf(postproc::readSummaryGrid(summary, ""), summary.string(),
+                                       dimension);
+            fits[i] = *grids[i].fit;
+        }
+        gci = postproc::derivativeGci(fits, h);
+    } catch (const postproc::GciError& e) {
+        // from freerun run's summaries: the grids' order (their cell counts) or their volume
+        throw CaptiveError(located(deck, c["grids"]) + ": " + e.what());
+    }
+    const std::string source = "freerun captive " + deck.file().string() + ", " + dir.string() +
+                               "/grid1, grid2, grid3 (derivatives.json of each)";
+    postproc::writeDerivativeGciJson(dir / "derivatives_gci.json", gci, source);
+    postproc::writeDerivativeGciCsv(dir / "derivatives_gci.csv", gci);
+    postproc::writeDerivativesJson(dir / "derivatives.json", fits[0], grids[0].source);
+    postproc::writeVehicleFragment(dir / "vehicle-derivatives.yaml", fits[0], grids[0].source);
+    out << "freerun captive: " << postproc::formatDerivativeGciTable(gci);
+    out << "freerun captive: wrote " << (dir / "derivatives_gci.json").string()
+        << ", derivatives_gci.csv, and derivatives.json and vehicle-derivatives.yaml of grid 1\n";
+}
+
 } // namespace
 
 int runCaptive(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
@@ -270,10 +515,6 @@ int runCaptive(const std::vector<std::string>& args, std::ostream& out, std::ost
     // ---- everything is checked before anything runs or is written ----
     const io::Deck deck = io::Deck::load(a.deck, a.sets);
     checkCaptiveSection(deck);
-    const double length = referenceLength(deck);
-    const double density = deck.root()["fluid"]["density"].number();
-    const std::string group = deck.root()["captive"]["force_group"].string();
-    const auto model = postproc::parseCaptiveModel(deck.root()["captive"]["model"].string());
     fs::path dir;
     if (!a.output.empty()) {
         dir = fs::absolute(a.output).lexically_normal();
@@ -282,92 +523,26 @@ int runCaptive(const std::vector<std::string>& args, std::ostream& out, std::ost
         if (!results.has_filename()) results = results.parent_path(); // "results/"
         dir = fs::absolute(results.parent_path() / "captive").lexically_normal();
     }
-    std::vector<CaptiveCase> cases = captiveCases(deck, dir);
-    if (cases.empty())
-        throw CaptiveError("captive: found no runs, expected drift_angles or arm.radii");
-    // the matrix must determine every derivative: fit the kinematics with no forces
-    {
-        std::vector<postproc::CaptivePoint> points;
-        for (const auto& k : cases) points.push_back(postproc::toPrime(k.run, length, density));
-        try {
-            (void)postproc::fitCaptiveDerivatives(points, model);
-        } catch (const std::invalid_argument& e) {
-            throw CaptiveError(std::string("captive: the test matrix cannot give every "
-                                           "derivative of the ") +
-                               std::string(postproc::toString(model)) + " model: " + e.what() +
-                               " (add drift angles, or arm radii and drift angles)");
+    const io::DeckNode c = deck.root()["captive"];
+    std::vector<CaptiveGrid> grids;
+    if (!c.has("grids")) {
+        grids.push_back(planGrid(deck, a.sets, dir, ""));
+    } else {
+        for (std::size_t i = 0; i < 3; ++i) {
+            auto [gridDeck, sets] = loadGrid(deck, a, i);
+            checkCaptiveSection(gridDeck); // an override may touch the force group or patches
+            const std::string n = std::to_string(i + 1);
+            grids.push_back(planGrid(gridDeck, std::move(sets), dir / ("grid" + n), "grid " + n));
         }
-    }
-    for (auto& k : cases) {
-        std::vector<std::string> sets = a.sets;
-        sets.insert(sets.end(), k.sets.begin(), k.sets.end());
-        try {
-            (void)io::Deck::load(a.deck, sets);
-        } catch (const io::DeckError& e) {
-            throw CaptiveError("run " + k.name + ": " + e.what());
-        }
-        k.sets = std::move(sets);
+        checkGrids(grids, c["grids"], !a.fitOnly);
     }
 
-    // ---- the runs, one after the other ----
-    fs::create_directories(dir);
-    const fs::path csv = dir / "captive.csv";
+    // ---- the runs, one grid after the other ----
     const fs::path self = selfExecutable();
     forwardStopSignals();
-    std::vector<postproc::CaptiveRun> done;
-    out << "freerun captive: " << cases.size() << " runs, results in " << dir.string() << "\n";
-    for (std::size_t i = 0; i < cases.size(); ++i) {
-        CaptiveCase& k = cases[i];
-        if (!a.fitOnly) {
-            if (stopRequested()) {
-                err << "freerun captive: interrupted before run " << k.name << "\n";
-                return 4;
-            }
-            out << "freerun captive: [" << i + 1 << "/" << cases.size() << "] " << k.name << "\n";
-            std::vector<std::string> run{"run", a.deck};
-            for (const auto& s : k.sets) run.insert(run.end(), {"--set", s});
-            if (a.np > 0) run.insert(run.end(), {"--np", std::to_string(a.np)});
-            if (a.threads > 0) run.insert(run.end(), {"--threads", std::to_string(a.threads)});
-            const int code = runChild(self, run, out);
-            if (code != 0) {
-                err << "freerun captive: run " << k.name << " failed with exit code " << code
-                    << exitMeaning(code) << "; " << csv.string() << " keeps the runs before it\n";
-                return code;
-            }
-        }
-        readLoads(dir / k.name / "summary.json", group, k.run);
-        done.push_back(k.run);
-        writeCaptiveCsv(csv, done, length, density);
-        out << "freerun captive: " << k.name << ": X = " << io::formatNumber(k.run.X)
-            << " N, Y = " << io::formatNumber(k.run.Y) << " N, N = " << io::formatNumber(k.run.N)
-            << " N m\n";
-    }
-
-    // ---- the fit ----
-    std::vector<postproc::CaptivePoint> points;
-    for (const auto& r : done) points.push_back(postproc::toPrime(r, length, density));
-    const postproc::CaptiveFit fit = postproc::fitCaptiveDerivatives(points, model);
-    postproc::CaptiveFitSource source;
-    source.description = "freerun captive " + deck.file().string() + ", " + csv.string();
-    source.length = length;
-    postproc::writeDerivativesJson(dir / "derivatives.json", fit, source);
-    postproc::writeVehicleFragment(dir / "vehicle-derivatives.yaml", fit, source);
-    for (const auto& e : fit.equations) {
-        out << "freerun captive: " << postproc::toString(e.equation) << "' fit, n = " << e.fit.n
-            << ", R^2 = " << io::formatNumber(e.fit.rSquared) << ":";
-        for (const auto& d : e.derivatives)
-            out << " " << d.name << " = " << io::formatNumber(d.value) << " +- "
-                << io::formatNumber(d.standardError);
-        out << "\n";
-    }
-    const fs::path log = dir / "plot.log";
-    const std::string failed = run::runPythonScript(
-        run::postprocScript("plot_captive.py"),
-        {csv.string(), "--title", deck.root()["case"].string() + ": captive tests"}, log);
-    if (failed.empty()) fs::remove(log);
-    out << "freerun captive: wrote " << csv.string() << ", derivatives.json, "
-        << "vehicle-derivatives.yaml"
-        << (failed.empty() ? " and the plots" : "; plots skipped: " + failed) << "\n";
+    for (auto& g : grids)
+        if (const int code = runGrid(g, a, self, out, err); code != 0) return code;
+    if (grids.size() == 3) writeGridStudy(grids, deck, dir, out);
     return 0;
 }
 

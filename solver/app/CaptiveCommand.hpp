@@ -22,7 +22,10 @@ const char* captiveUsage();
 
 /// Runs `freerun captive <args>` (the arguments after "captive"). Everything is validated
 /// before anything runs: the deck with every run's settings (io::DeckError), the captive
-/// section and whether the matrix can give every derivative (CaptiveError). Returns 0, or the
+/// section and whether the matrix can give every derivative (CaptiveError); with
+/// captive.grids also the three grids' overrides, that they differ and that their meshes
+/// (built, not run) have fewer cells from grid 1 to 3. With grids the matrix runs on each,
+/// then the GCI of every derivative is written (postproc/CaptiveGci.hpp). Returns 0, or the
 /// exit code of the first run that failed (captive.csv keeps the runs before it).
 int runCaptive(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 

@@ -125,20 +125,13 @@ std::array<postproc::GciGrid, 3> gridsFromSummaries(const GciArgs& a) {
     std::array<postproc::GciGrid, 3> g;
     for (int i = 0; i < 3; ++i) {
         const auto s = postproc::readSummaryGrid(a.files[i], a.key);
-        g[i].phi = s.phi;
-        g[i].cells = s.cells;
-        g[i].source = a.files[i];
         if (a.h) {
-            g[i].h = (*a.h)[i];
+            g[i] = {(*a.h)[i], s.phi, s.cells, a.files[i]};
             continue;
         }
-        if (!a.volume && !s.volume)
-            throw GciError(a.files[i] +
-                           ": found no key 'volume' (nor 'volume_integrals.volume'), expected "
-                           "the total volume for h = (V/N)^(1/dimension); or give --volume V "
-                           "or --h h1,h2,h3");
-        g[i].h = postproc::representativeCellSize(a.volume ? volumeOf(a, i) : *s.volume, s.cells,
-                                                  a.dimension);
+        g[i] = postproc::gciGridOf(s, a.files[i], a.dimension,
+                                   a.volume ? std::optional(volumeOf(a, i)) : std::nullopt,
+                                   "; or give --volume V or --h h1,h2,h3");
     }
     return g;
 }

@@ -842,6 +842,12 @@ Schema makeDeckSchema() {
                  "Angular velocity of the frame, right-handed about the axis (rotating arm: "
                  "U/R)."),
     });
+    const Schema captiveGrids = listOf(listOf(text())).check([](const DeckNode& n) {
+        // Celik et al. (2008): the procedure takes exactly three grids
+        if (n.size() != 3)
+            throw n.error(std::to_string(n.size()) + (n.size() == 1 ? " grid" : " grids"),
+                          "three grids, finest first");
+    });
     const Schema captive = mapOf({
         required("force_group", text(),
                  "The hull's force group: its reference point is the body's origin (the "
@@ -867,6 +873,15 @@ Schema makeDeckSchema() {
         withDefault("model", oneOf({"linear", "nonlinear"}), "linear",
                     "Terms fitted: linear (Yv, Yr, Nv, Nr; Xuu, Xvv, Xrr, Xvr) or nonlinear "
                     "(also Yvav, Yrar, Yvar, Nvav, Nrar, Nvar)."),
+        optional("grids", captiveGrids, "one grid: the deck as it is",
+                 "Grid study: exactly three grids, finest first (fewer cells each), each a list "
+                 "of deck overrides in --set form (\"mesh.cells_around=16\"; [] is the deck as "
+                 "it is). The matrix runs on each into grid1, grid2, grid3 of the output folder, "
+                 "then the GCI of every derivative (Celik et al. 2008) goes to "
+                 "derivatives_gci.json and .csv; derivatives.json is grid 1's fit."),
+        withDefault("grid_dimension", integer().ge(2).le(3), "3",
+                    "D of the grid study's cell size h = (V/N)^(1/D): 3, or 2 for a mesh one "
+                    "cell thick."),
     });
     const Schema sources = listOf(variantOf({
         {"pressure_gradient",
