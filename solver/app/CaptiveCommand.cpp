@@ -69,6 +69,9 @@ phi1, phi2, phi3, p, phi_ext21, gci_fine21_percent, convergence); DIR/derivative
 DIR/vehicle-derivatives.yaml are grid 1's. A derivative without a GCI (divergent,
 degenerate) is listed with its convergence type and null (nan in the CSV).
 
+A steady run that stops at solver.max_iterations without reaching solver.tolerance is
+fitted as it is; a warning at the end of its grid names every such run.
+
 exit codes: 0 all runs and the fit succeeded, 2 bad input (deck, options, a matrix that
             cannot give every derivative, grids that are not three different ones
             ordered fine to coarse), else the exit code of the first run that failed
@@ -244,8 +247,10 @@ double referenceLength(const io::Deck& deck) {
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-// X, Y, N in body axes from the run's summary.json (body x = -x, z = -z of the mesh)
-void readLoads(const fs::path& summary, const std::string& group, postproc::CaptiveRun& run) {
+// X, Y, N in body axes from the run's summary.json (body x = -x, z = -z of the mesh); returns
+// the run's status ("converged", "max_iterations", "completed")
+std::string readLoads(const fs::path& summary, const std::string& group,
+                      postproc::CaptiveRun& run) {
     std::ifstream in(summary, std::ios::binary);
     if (!in)
         throw CaptiveError(summary.string() + ": found no summary.json, expected the run's "
@@ -257,6 +262,8 @@ void readLoads(const fs::path& summary, const std::string& group, postproc::Capt
     run.X = -postproc::numberAt(s, f + ".force.x", summary.string());
     run.Y = postproc::numberAt(s, f + ".force.y", summary.string());
     run.N = -postproc::numberAt(s, f + ".moment.z", summary.string());
+    const auto status = s.find("status");
+    return status != s.end() && status->is_string() ? status->get<std::string>() : std::string();
 }
 
 void writeCaptiveCsv(const fs::path& file, const std::vector<postproc::CaptiveRun>& runs,
@@ -413,6 +420,7 @@ int runGrid(CaptiveGrid& g, const CaptiveArgs& a, const fs::path& self, std::ost
     fs::create_directories(g.dir);
     const fs::path csv = g.dir / "captive.csv";
     std::vector<postproc::CaptiveRun> done;
+    std::vector<std::string> unconverged; // steady runs that stopped at solver.max_iterations
     out << tag << g.cases.size() << " runs, results in " << g.dir.string() << "\n";
     for (std::size_t i = 0; i < g.cases.size(); ++i) {
         CaptiveCase& k = g.cases[i];
@@ -433,7 +441,8 @@ int runGrid(CaptiveGrid& g, const CaptiveArgs& a, const fs::path& self, std::ost
                 return code;
             }
         }
-        readLoads(g.dir / k.name / "summary.json", group, k.run);
+        if (readLoads(g.dir / k.name / "summary.json", group, k.run) == "max_iterations")
+            unconverged.push_back(k.name);
         done.push_back(k.run);
         writeCaptiveCsv(csv, done, g.length, g.density);
         out << tag << k.name << ": X = " << io::formatNumber(k.run.X)
@@ -441,6 +450,14 @@ int runGrid(CaptiveGrid& g, const CaptiveArgs& a, const fs::path& self, std::ost
             << " N m\n";
     }
 
+    // their loads still carry the iteration error: fitted, but said (a matrix of unsteady
+    // runs that never settle is for the user to judge, not for the command to refuse)
+    if (!unconverged.empty()) {
+        err << tag << "warning: " << unconverged.size() << " of " << done.size()
+            << " runs stopped at solver.max_iterations without reaching solver.tolerance:";
+        for (const auto& n : unconverged) err << " " << n;
+        err << "; their loads are fitted as they are\n";
+    }
     std::vector<postproc::CaptivePoint> points;
     for (const auto& r : done) points.push_back(postproc::toPrime(r, g.length, g.density));
     g.fit = postproc::fitCaptiveDerivatives(points, model);

@@ -27,6 +27,7 @@ TEST(CaptiveCli, DriftAndArmRunsGiveTheDerivativesOfABodyOfRevolution) {
         std::string(FREERUN_SOURCE_DIR) + "/tests/data/deck/captive-ellipsoid.yaml";
     const auto r = runFreerun("captive " + deck + " --threads 1 --output " + dir.string());
     ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_EQ(r.output.find("warning"), std::string::npos) << r.output; // every run converged
     // captive.csv: the run kind (text), then numbers
     std::istringstream csv(slurp(dir / "captive.csv"));
     std::string line;
@@ -94,6 +95,21 @@ TEST(CaptiveCli, DriftAndArmRunsGiveTheDerivativesOfABodyOfRevolution) {
     const std::string fragment = slurp(dir / "vehicle-derivatives.yaml");
     for (const char* name : {"Yv:", "Yr:", "Nv:", "Nr:"})
         EXPECT_NE(fragment.find(name), std::string::npos) << name;
+}
+
+// Runs that stop at solver.max_iterations are fitted, and the command says which they were.
+TEST(CaptiveCli, UnconvergedRunsAreNamed) {
+    const fs::path dir = scratch("captive-unconverged");
+    const std::string deck =
+        std::string(FREERUN_SOURCE_DIR) + "/tests/data/deck/captive-ellipsoid.yaml";
+    const auto r = runFreerun(
+        "captive " + deck + " --threads 1 --set solver.max_iterations=3 --output " + dir.string());
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("warning: 7 of 7 runs stopped at solver.max_iterations"),
+              std::string::npos)
+        << r.output;
+    EXPECT_NE(r.output.find(" drift_beta=0 "), std::string::npos) << r.output;
+    EXPECT_TRUE(fs::exists(dir / "derivatives.json"));
 }
 
 TEST(CaptiveCli, BadMatrixAndSectionAreRefused) {

@@ -174,3 +174,77 @@ TEST(TaylorCouette, MrfZoneFollowsTheRotatingWallInTransientAndSstRuns) {
     EXPECT_LT(tWall, 0);
     EXPECT_NEAR(tMrf, tWall, 1e-3 * std::abs(tWall));
 }
+
+namespace {
+
+std::vector<double> checkpointU(const fs::path& dir) {
+    return freerun::io::readCheckpoint(dir / "checkpoint.h5").arrays.at("U_cells").values;
+}
+
+double outerTorque(const fs::path& dir) {
+    return readJson(dir / "summary.json").at("forces").at("outer").at("moment").at(2).get<double>();
+}
+
+} // namespace
+
+// Several zones at once: the MRF zone r < 1.5 split into a core r < 1.25 and a band
+// 1.25 < r < 1.5, both turning at 1 rad/s (the band's given in rpm), is the same zone: the
+// faces between the two are inside a frame turning at the same rate on both sides, so the
+// discrete equations are the same and so is the solution, to round-off.
+TEST(TaylorCouette, TwoZonesTurningTogetherAreOneZone) {
+    const std::string grid = "--set mesh.cells_around=64 --set mesh.cells_radial=16";
+    const fs::path one = runTc("case-mrf.yaml", "one-zone", grid);
+    const fs::path two = runTc(
+        "case-mrf.yaml", "two-zones",
+        grid + " --set \"cell_sets=[{type: cylinder, name: core, centre: [0, 0, 0.05], axis: [0, "
+               "0, 1], outer_radius: 1.25, length: 1}, {type: cylinder, name: band, centre: [0, 0, "
+               "0.05], axis: [0, 0, 1], inner_radius: 1.25, outer_radius: 1.5, length: 1}]\" --set "
+               "\"rotating_zones=[{name: core, cell_set: core, origin: [0, 0, 0], axis: [0, 0, 1], "
+               "omega: 1}, {name: band, cell_set: band, origin: [0, 0, 0], axis: [0, 0, 1], rpm: "
+               "9.549296585513721}]\"");
+    const auto u1 = checkpointU(one), u2 = checkpointU(two);
+    ASSERT_EQ(u1.size(), u2.size());
+    double d = 0, scale = 0;
+    for (std::size_t i = 0; i < u1.size(); ++i) {
+        d = std::max(d, std::abs(u1[i] - u2[i]));
+        scale = std::max(scale, std::abs(u1[i]));
+    }
+    const auto p = freerun::io::readCsv(two / "propulsors.csv");
+    std::printf("two zones against one: max |dU| %.2e m/s (max |U| %.3f); inner torque %.9f, "
+                "%.9f N m\n",
+                d, scale, innerTorque(one), innerTorque(two));
+    EXPECT_LT(d, 1e-12 * scale);
+    EXPECT_NEAR(innerTorque(two), innerTorque(one), 1e-12);
+    EXPECT_NEAR(p.rows.back()[p.column("band_omega")], 1.0, 1e-12);
+    // the zone that holds the inner wall reports its torque as a force group of its own name
+    EXPECT_EQ(
+        readJson(two / "summary.json").at("forces").at("core").at("moment").at(2).get<double>(),
+        innerTorque(two));
+}
+
+// MRF with Spalart-Allmaras (Re 1e4, 64 x 32): the zone converges (with U relaxation 0.7: at
+// 0.9 the explicit Coriolis force of the zone stalls the SA iterations near residual 0.1) to
+// the rotating wall's flow within the discretisation error of this grid. That error is large
+// at the inner wall: the first cell's u_theta drops by a third to the next cell, the linear
+// face values of the curved cells then miss the profile by a few per cent, and the zone's
+// Coriolis force at the cell centre and the wall case's convective turning weigh that error
+// differently (docs/rotating-frames.md, "Turbulent flow on coarse curved wall layers":
+// measured 5.9 % on the inner torque, 1.7 % on the outer; SST 3e-4 on the same grid, laminar
+// 2.5e-8).
+TEST(TaylorCouette, MrfZoneWithSpalartAllmarasGivesTheRotatingWallFlow) {
+    const std::string sa = "--set mesh.cells_around=64 --set mesh.cells_radial=32 --set "
+                           "fluid.kinematic_viscosity=1e-4 --set turbulence.model=spalart_allmaras "
+                           "--set solver.tolerance=1e-8 --set solver.max_iterations=8000 --set "
+                           "solver.relaxation.U=0.7 --set solver.relaxation.turbulence=0.5";
+    const fs::path wall = runTc("case.yaml", "sa-wall", sa);
+    const fs::path mrf = runTc("case-mrf.yaml", "sa-mrf", sa);
+    for (const auto& d : {wall, mrf})
+        EXPECT_EQ(readJson(d / "summary.json").at("status").get<std::string>(), "converged");
+    std::printf("SA, Re 1e4: inner torque %.7f (wall), %.7f (MRF) N m (%+.2e); outer %.7f, "
+                "%.7f (%+.2e)\n",
+                innerTorque(wall), innerTorque(mrf), innerTorque(mrf) / innerTorque(wall) - 1,
+                outerTorque(wall), outerTorque(mrf), outerTorque(mrf) / outerTorque(wall) - 1);
+    EXPECT_LT(innerTorque(wall), 0);
+    EXPECT_NEAR(innerTorque(mrf), innerTorque(wall), 0.08 * std::abs(innerTorque(wall)));
+    EXPECT_NEAR(outerTorque(mrf), outerTorque(wall), 0.03 * outerTorque(wall));
+}

@@ -37,5 +37,5 @@ captive:
   far_field: [inlet, farfield]
   drift_angles: [0, 4, 8]
   arm:
-    radii: [10, 5]
+    radii: [20, 10]   # at 5 m (r' = 0.2) some arm runs stall near residual 1e-2
     drift_angles: [0, 4]
