@@ -251,13 +251,7 @@ double referenceLength(const io::Deck& deck) {
 // the run's status ("converged", "max_iterations", "completed")
 std::string readLoads(const fs::path& summary, const std::string& group,
                       postproc::CaptiveRun& run) {
-    std::ifstream in(summary, std::ios::binary);
-    if (!in)
-        throw CaptiveError(summary.string() + ": found no summary.json, expected the run's "
-                                              "summary");
-    std::ostringstream text;
-    text << in.rdbuf();
-    const io::Json s = io::parseJson(text.str());
+    const io::Json s = readRunSummary<CaptiveError>(summary);
     const std::string f = "forces." + group;
     run.X = -postproc::numberAt(s, f + ".force.x", summary.string());
     run.Y = postproc::numberAt(s, f + ".force.y", summary.string());

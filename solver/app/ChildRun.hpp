@@ -3,8 +3,12 @@
 // processes of the same executable, one after the other, and pass a stop request on to the
 // run in progress.
 
+#include "solver/io/Json.hpp"
+
 #include <filesystem>
+#include <fstream>
 #include <ostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -27,5 +31,19 @@ int runChild(const std::filesystem::path& self, const std::vector<std::string>& 
 
 /// " (bad input)", " (diverged)", ... for a run's exit code (empty for others).
 std::string exitMeaning(int code);
+
+/// The summary.json a child run left; a missing or unreadable file is the driver's `Error`
+/// (exit 2), naming the file.
+template <class Error> io::Json readRunSummary(const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) throw Error(file.string() + ": found no summary.json, expected the run's summary");
+    std::ostringstream text;
+    text << in.rdbuf();
+    try {
+        return io::parseJson(text.str());
+    } catch (const io::JsonError& e) {
+        throw Error(file.string() + ": " + e.what() + " (expected a summary.json)");
+    }
+}
 
 } // namespace freerun::app

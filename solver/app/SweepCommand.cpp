@@ -493,19 +493,6 @@ void writeSweepCsv(const fs::path& file, const std::vector<std::string>& columns
     });
 }
 
-io::Json readSummary(const fs::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in)
-        throw SweepError(file.string() + ": found no summary.json, expected the run's summary");
-    std::ostringstream text;
-    text << in.rdbuf();
-    try {
-        return io::parseJson(text.str());
-    } catch (const io::JsonError& e) {
-        throw SweepError(file.string() + ": " + e.what() + " (expected a summary.json)");
-    }
-}
-
 } // namespace
 
 int runSweep(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
@@ -595,7 +582,7 @@ int runSweep(const std::vector<std::string>& args, std::ostream& out, std::ostre
             return code;
         }
         const fs::path summaryFile = runDirs[i] / "summary.json";
-        const io::Json summary = readSummary(summaryFile);
+        const io::Json summary = readRunSummary<SweepError>(summaryFile);
         std::vector<double> row;
         for (const auto& p : collect) {
             try {
