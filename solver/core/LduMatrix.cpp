@@ -19,13 +19,19 @@ template <class Fn> inline void forEachRow(Label n, Fn&& fn) {
 } // namespace
 
 void LduMatrix::multiply(const std::vector<double>& x, std::vector<double>& y) const {
+    multiply(diag, x, y);
+}
+
+template <class T>
+void LduMatrix::multiply(const std::vector<T>& D, const std::vector<T>& x,
+                         std::vector<T>& y) const {
     const Mesh& m = *mesh_;
     y.resize(diag.size());
     const Label* own = m.owner.data();
     const Label* nei = m.neighbour.data();
     const Label ni = m.nInternalFaces();
     forEachRow(static_cast<Label>(diag.size()), [&](Label c) {
-        double s = diag[c] * x[c];
+        T s = cmul(D[c], x[c]);
         forEachCellFace(m, c, [&](Label f, bool owned) {
             if (f >= ni) return;
             if (owned)
@@ -36,6 +42,10 @@ void LduMatrix::multiply(const std::vector<double>& x, std::vector<double>& y) c
         y[c] = s;
     });
 }
+template void LduMatrix::multiply(const std::vector<double>&, const std::vector<double>&,
+                                  std::vector<double>&) const;
+template void LduMatrix::multiply(const std::vector<Vec3>&, const std::vector<Vec3>&,
+                                  std::vector<Vec3>&) const;
 
 void LduMatrix::offDiagMultiply(const std::vector<double>& x, std::vector<double>& y) const {
     const Mesh& m = *mesh_;

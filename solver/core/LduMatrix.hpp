@@ -26,6 +26,12 @@ public:
     bool symmetric() const { return upper == lower; }
     /// y = A x
     void multiply(const std::vector<double>& x, std::vector<double>& y) const;
+    /// y = (D + A - diag(A)) x for values of type T (double or Vec3) with their own diagonal
+    /// D per cell (per component for Vec3): the components of a vector equation share the
+    /// face coefficients and differ in the boundary part of the diagonal. x holds owned and
+    /// ghost cells, y the owned ones.
+    template <class T>
+    void multiply(const std::vector<T>& D, const std::vector<T>& x, std::vector<T>& y) const;
     /// y = (A - D) x : the off-diagonal product (sum over neighbours a_N x_N)
     void offDiagMultiply(const std::vector<double>& x, std::vector<double>& y) const;
     /// Sum of |off-diagonal| coefficients of each row.

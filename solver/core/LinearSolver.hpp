@@ -14,6 +14,7 @@
 
 #include "LduMatrix.hpp"
 
+#include <array>
 #include <memory>
 #include <string>
 
@@ -47,6 +48,16 @@ struct SolverStats {
 /// Solves A x = b with x as initial guess (x holds owned and ghost cells, b owned ones).
 SolverStats solve(const LduMatrix& A, std::vector<double>& x, const std::vector<double>& b,
                   const SolverSettings& s);
+
+/// The three components of a vector equation (D + A - diag A) x_k = b_k, which share A's
+/// face coefficients and have their own diagonal D (per cell and component, A.diag unused),
+/// for the components with `solved` true (the others are left as they are). With BiCGStab
+/// they are solved together: every component takes exactly the iterations, and gives the
+/// numbers, of solve() on its own matrix, but the coefficients, the factorisation and the
+/// halo are passed once for all three. Other solvers solve one component after another.
+std::array<SolverStats, 3> solve(const LduMatrix& A, const std::vector<Vec3>& D,
+                                 std::vector<Vec3>& x, const std::vector<Vec3>& b,
+                                 const std::array<bool, 3>& solved, const SolverSettings& s);
 
 /// Sum of absolute values over the owned cells of all ranks (the numerator of the
 /// normalised residual).

@@ -3,6 +3,7 @@
 #include "solver/core/Threading.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -404,32 +405,26 @@ Residuals IncompressibleFlow::outerIteration(bool transient, double alphaU, doub
 
     auto gradP = pressureGradient();
     {
-        // solve each component with UEqn's own matrix (no copies of the face coefficients):
-        // its diagonal takes the component's boundary part and is restored afterwards; the
-        // source takes -V grad(p). In 2D the empty direction is not solved.
-        const std::vector<double> diag0 = UEqn.A.diag;
-        std::vector<double> x(static_cast<std::size_t>(nt)), b(static_cast<std::size_t>(nc));
-        double* resPtr[3] = {&res.Ux, &res.Uy, &res.Uz};
-        for (int k = 0; k < 3; ++k) {
-            if (emptyDir_[k] > 0.5) continue;
-            LduMatrix& A = UEqn.A;
-            parallelFor(nc, [&](Label c) {
-                A.diag[c] = diag0[c] + UEqn.bDiag[c][k];
-                b[c] = UEqn.source[c][k] - m.V[c] * gradP[c][k];
-            });
-            parallelFor(nt, [&](Label c) { x[c] = U.cells[c][k]; });
-            SolverStats st;
-            try {
-                st = solve(A, x, b, s_.linearU);
-            } catch (const SolverError& e) {
-                throw SolverError(std::string("momentum equation U") + "xyz"[k] + ": " + e.what(),
-                                  e.row());
-            }
-            *resPtr[k] = st.initialResidual;
-            res.iterationsU = std::max(res.iterationsU, st.iterations);
-            parallelFor(nt, [&](Label c) { U.cells[c][k] = x[c]; }); // ghosts: from the solve
+        // the three components together with UEqn's face coefficients: each has the diagonal
+        // plus its own boundary part, and the source -V grad(p). In 2D the empty direction is
+        // not solved.
+        std::vector<Vec3> D(static_cast<std::size_t>(nc)), b(static_cast<std::size_t>(nc));
+        parallelFor(nc, [&](Label c) {
+            D[c] = Vec3::Constant(UEqn.A.diag[c]) + UEqn.bDiag[c];
+            b[c] = UEqn.source[c] - m.V[c] * gradP[c];
+        });
+        const std::array<bool, 3> solved{emptyDir_[0] <= 0.5, emptyDir_[1] <= 0.5,
+                                         emptyDir_[2] <= 0.5};
+        std::array<SolverStats, 3> st;
+        try {
+            st = solve(UEqn.A, D, U.cells, b, solved, s_.linearU); // ghosts: from the solve
+        } catch (const SolverError& e) {
+            throw SolverError(std::string("momentum equation U: ") + e.what(), e.row());
         }
-        UEqn.A.diag = diag0;
+        res.Ux = st[0].initialResidual;
+        res.Uy = st[1].initialResidual;
+        res.Uz = st[2].initialResidual;
+        for (const auto& sk : st) res.iterationsU = std::max(res.iterationsU, sk.iterations);
         updateBackflowValues();
         U.correctBoundary(&relativeFlux());
     }

@@ -77,6 +77,19 @@ SolverSettings settings(const std::string& solver, const std::string& pc, double
     return s;
 }
 
+/// Upwind convection by the uniform stream (1, 0.5) with diffusivity 0.01 m^2/s: an
+/// asymmetric matrix (cell Peclet number 2.1 on 48^2 cells of the unit square).
+FvMatrix<double> convectionDiffusion(const ScalarField& T) {
+    const Mesh& m = T.mesh();
+    VectorField U("U", m, Vec3(1.0, 0.5, 0.0));
+    for (std::size_t p = 0; p < m.patches.size(); ++p)
+        if (U.patches[p].kind != BcKind::empty) U.setPatch(p, BcKind::fixedValue, U.cells[0]);
+    U.correctBoundary();
+    const std::vector<double> gamma(static_cast<std::size_t>(m.nFaces()), 0.01);
+    return fvm::div(fvc::flux(U), T, ConvectionScheme::upwind, std::vector<Vec3>{}) -
+           fvm::laplacian(gamma, T, std::vector<Vec3>{});
+}
+
 } // namespace
 
 TEST(LinearSolvers, EveryPairSolvesPoissonToTheRequestedTolerance) {
@@ -150,18 +163,12 @@ TEST(LinearSolvers, RelativeToleranceStopsEarly) {
 
 TEST(LinearSolvers, BiCGStabSolvesAsymmetricConvectionDiffusion) {
     const mesh::Mesh m = square(48);
-    VectorField U("U", m, Vec3(1.0, 0.5, 0.0));
-    for (std::size_t p = 0; p < m.patches.size(); ++p)
-        if (U.patches[p].kind != BcKind::empty) U.setPatch(p, BcKind::fixedValue, U.cells[0]);
-    U.correctBoundary();
     ScalarField T("T", m);
     for (std::size_t p = 0; p < m.patches.size(); ++p)
         if (T.patches[p].kind != BcKind::empty)
             T.setPatch(p, BcKind::fixedValue, m.patches[p].name == "xmin" ? 1.0 : 0.0);
     T.correctBoundary();
-    const std::vector<double> gamma(static_cast<std::size_t>(m.nFaces()), 0.01);
-    const auto M = fvm::div(fvc::flux(U), T, ConvectionScheme::upwind, std::vector<Vec3>{}) -
-                   fvm::laplacian(gamma, T, std::vector<Vec3>{});
+    const auto M = convectionDiffusion(T);
     ASSERT_FALSE(M.A.symmetric());
     const std::vector<double> x0(static_cast<std::size_t>(m.nCells), 0.0);
     for (const char* pc : {"ilu", "jacobi", "none"}) {
@@ -225,4 +232,58 @@ TEST(LinearSolvers, ZeroDiagonalThrowsInsteadOfReturningNaN) {
     LduMatrix Z(m);
     std::vector<double> x(b.size(), 0.0);
     EXPECT_THROW(solve(Z, x, b, settings("bicgstab", "none", 1e-10, 0, 100)), SolverError);
+}
+
+// The three components of a vector equation solved together (one pass over the face
+// coefficients for all three) are the same solves as one at a time: the same iterations and
+// the same numbers to the last bit, for components whose diagonals differ (a symmetry plane's
+// implicit part), one that starts converged and one that is not solved.
+TEST(LinearSolvers, ComponentsSolvedTogetherAreTheScalarSolvesBitForBit) {
+    const mesh::Mesh m = square(48);
+    const ScalarField T("T", m);
+    const auto M = convectionDiffusion(T);
+    const Label n = m.nCells;
+    std::vector<Vec3> D(static_cast<std::size_t>(n)), b(D.size()), x0(D.size());
+    for (Label c = 0; c < n; ++c) {
+        const Vec3& C = m.C[c];
+        // component 1's diagonal is larger near x = 0 (as a wall's implicit part)
+        D[c] = Vec3(M.A.diag[c], M.A.diag[c] * (1 + 2 * (C.x() < 0.1)), M.A.diag[c] * 1.5);
+        b[c] = Vec3(std::sin(7 * C.x()), C.x() * C.y(), 0.0);
+        x0[c] = Vec3(0.0, 0.1 * C.y(), 0.0); // component 2 starts at its solution b = 0
+    }
+    for (const char* pc : {"ilu", "jacobi", "none"})
+        for (const auto& solved :
+             {std::array<bool, 3>{true, true, true}, std::array<bool, 3>{true, false, true}}) {
+            for (double relTol : {0.0, 0.01}) {
+                const auto s = settings("bicgstab", pc, 1e-11, relTol, 1000);
+                std::vector<Vec3> x = x0;
+                const auto st = solve(M.A, D, x, b, solved, s);
+                for (int k = 0; k < 3; ++k) {
+                    if (!solved[k]) {
+                        for (Label c = 0; c < n; ++c) EXPECT_EQ(x[c][k], x0[c][k]);
+                        continue;
+                    }
+                    LduMatrix Ak = M.A;
+                    std::vector<double> xk(static_cast<std::size_t>(n)), bk(xk.size());
+                    for (Label c = 0; c < n; ++c) {
+                        Ak.diag[c] = D[c][k];
+                        xk[c] = x0[c][k];
+                        bk[c] = b[c][k];
+                    }
+                    const auto sk = solve(Ak, xk, bk, s);
+                    EXPECT_EQ(st[k].iterations, sk.iterations) << pc << " component " << k;
+                    EXPECT_EQ(st[k].initialResidual, sk.initialResidual) << pc << " " << k;
+                    EXPECT_EQ(st[k].finalResidual, sk.finalResidual) << pc << " " << k;
+                    EXPECT_EQ(st[k].converged, sk.converged) << pc << " " << k;
+                    Label differ = 0;
+                    for (Label c = 0; c < n; ++c) differ += x[c][k] != xk[c];
+                    EXPECT_EQ(differ, 0) << pc << " component " << k;
+                }
+                // the components really took different paths
+                if (solved[1] && relTol == 0) {
+                    EXPECT_NE(st[0].iterations, st[1].iterations) << pc;
+                    EXPECT_EQ(st[2].iterations, 0) << pc;
+                }
+            }
+        }
 }
