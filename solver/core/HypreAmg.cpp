@@ -5,6 +5,7 @@
 #include <HYPRE_parcsr_ls.h>
 #include <mpi.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 
@@ -12,19 +13,52 @@ namespace freerun::core {
 
 namespace {} // namespace
 
+// An assembled hypre copy of an LDU matrix, with the values it was assembled from, so that a
+// solve of the same matrix (the pressure correctors and non-orthogonal passes of a time step
+// share one) takes it as it is.
+struct KeptMatrix {
+    HYPRE_IJMatrix A = nullptr;
+    std::vector<double> values; ///< diag, upper, lower
+
+    bool holds(const LduMatrix& L) const {
+        if (!A || values.size() != L.diag.size() + L.upper.size() + L.lower.size()) return false;
+        const double* v = values.data();
+        for (const auto* part : {&L.diag, &L.upper, &L.lower}) {
+            if (!std::equal(part->begin(), part->end(), v)) return false;
+            v += part->size();
+        }
+        return true;
+    }
+    void keep(HYPRE_IJMatrix ij, const LduMatrix& L) {
+        reset();
+        A = ij;
+        values.clear();
+        values.reserve(L.diag.size() + L.upper.size() + L.lower.size());
+        for (const auto* part : {&L.diag, &L.upper, &L.lower})
+            values.insert(values.end(), part->begin(), part->end());
+    }
+    void reset() {
+        if (A) HYPRE_IJMatrixDestroy(A);
+        A = nullptr;
+        values.clear();
+    }
+};
+
 // A BoomerAMG setup kept for later solves, with the matrix it was built on (its finest
-// level refers to it). Never destroyed at exit: hypre objects may not outlive MPI.
+// level refers to it), and the matrix of the last solve. Never destroyed at exit: hypre
+// objects may not outlive MPI.
 struct AmgHierarchy {
     const Mesh* mesh = nullptr;
-    HYPRE_IJMatrix A = nullptr;
     HYPRE_Solver amg = nullptr;
+    KeptMatrix setupMatrix, lastMatrix;
     int uses = 0;
     void reset() {
         if (amg) HYPRE_BoomerAMGDestroy(amg);
-        if (A) HYPRE_IJMatrixDestroy(A);
         amg = nullptr;
-        A = nullptr;
+        setupMatrix.reset();
+        lastMatrix.reset();
         uses = 0;
+        mesh = nullptr;
     }
     ~AmgHierarchy() { reset(); }
 };
@@ -40,14 +74,12 @@ HYPRE_Int keptSetup(HYPRE_Solver, HYPRE_ParCSRMatrix, HYPRE_ParVector, HYPRE_Par
     return 0;
 }
 
-// hypre objects for one solve; destroyed in reverse order.
-struct HypreSystem {
-    HYPRE_IJMatrix A = nullptr;
+// hypre vectors for one solve
+struct HypreVectors {
     HYPRE_IJVector b = nullptr, x = nullptr;
-    ~HypreSystem() {
+    ~HypreVectors() {
         if (x) HYPRE_IJVectorDestroy(x);
         if (b) HYPRE_IJVectorDestroy(b);
-        if (A) HYPRE_IJMatrixDestroy(A);
     }
 };
 
@@ -75,8 +107,7 @@ RowNumbering numberRows(const Mesh& m) {
     return rn;
 }
 
-void assemble(const LduMatrix& L, HypreSystem& sys, const std::vector<double>& rhs,
-              const RowNumbering& rn) {
+HYPRE_IJMatrix assemble(const LduMatrix& L, const RowNumbering& rn) {
     const Mesh& m = L.mesh();
     const MPI_Comm comm = m.comm.comm();
     const Label n = m.nCells;
@@ -103,16 +134,23 @@ void assemble(const LduMatrix& L, HypreSystem& sys, const std::vector<double>& r
         vals[fill[nb]++] = L.lower[f];
     }
 
-    HYPRE_IJMatrixCreate(comm, rn.first, rn.last, rn.first, rn.last, &sys.A);
-    HYPRE_IJMatrixSetObjectType(sys.A, HYPRE_PARCSR);
-    HYPRE_IJMatrixSetRowSizes(sys.A, rowSize.data());
-    HYPRE_IJMatrixInitialize(sys.A);
-    HYPRE_IJMatrixSetValues(sys.A, static_cast<HYPRE_Int>(n), rowSize.data(), rn.rows.data(),
+    HYPRE_IJMatrix A;
+    HYPRE_IJMatrixCreate(comm, rn.first, rn.last, rn.first, rn.last, &A);
+    HYPRE_IJMatrixSetObjectType(A, HYPRE_PARCSR);
+    HYPRE_IJMatrixSetRowSizes(A, rowSize.data());
+    HYPRE_IJMatrixInitialize(A);
+    HYPRE_IJMatrixSetValues(A, static_cast<HYPRE_Int>(n), rowSize.data(), rn.rows.data(),
                             cols.data(), vals.data());
-    HYPRE_IJMatrixAssemble(sys.A);
+    HYPRE_IJMatrixAssemble(A);
+    return A;
+}
 
+void assemble(const Mesh& m, HypreVectors& v, const std::vector<double>& rhs,
+              const RowNumbering& rn) {
+    const MPI_Comm comm = m.comm.comm();
+    const Label n = m.nCells;
     const std::vector<double> zero(static_cast<std::size_t>(n), 0.0);
-    for (auto [vec, values] : {std::pair{&sys.b, &rhs}, std::pair{&sys.x, &zero}}) {
+    for (auto [vec, values] : {std::pair{&v.b, &rhs}, std::pair{&v.x, &zero}}) {
         HYPRE_IJVectorCreate(comm, rn.first, rn.last, vec);
         HYPRE_IJVectorSetObjectType(*vec, HYPRE_PARCSR);
         HYPRE_IJVectorInitialize(*vec);
@@ -163,28 +201,49 @@ SolverStats solveHypreAmg(const LduMatrix& A, std::vector<double>& x, const std:
     // Solve for the correction A dx = r with dx0 = 0, so hypre's relative tolerance is
     // relative to the initial residual; the absolute one bounds the normalised residual
     // (sum |r| <= sqrt(n) |r|_2).
-    HypreSystem sys;
-    const RowNumbering rn = numberRows(m);
-    assemble(A, sys, r, rn);
-    HYPRE_ParCSRMatrix parA;
-    HYPRE_ParVector parB, parX;
-    HYPRE_IJMatrixGetObject(sys.A, reinterpret_cast<void**>(&parA));
-    HYPRE_IJVectorGetObject(sys.b, reinterpret_cast<void**>(&parB));
-    HYPRE_IJVectorGetObject(sys.x, reinterpret_cast<void**>(&parX));
     if (s.solver != "cg" && s.solver != "bicgstab")
         throw SolverError("preconditioner amg works with solver cg or bicgstab, not '" + s.solver +
                           "'");
-    // a kept setup (amgReuse > 1) serves until it has served amgReuse solves; the decision is
-    // the same on every rank (the counter is)
-    AmgHierarchy* kept = s.amgReuse > 1 ? s.amgCache.get() : nullptr;
-    const bool reuse = kept && kept->amg && kept->mesh == &m && kept->uses < s.amgReuse;
+    const RowNumbering rn = numberRows(m);
+    HypreVectors v;
+    assemble(m, v, r, rn);
+    // A kept setup serves until it has served amgReuse solves, and always for the matrix it
+    // was built on (a setup on the same values would be the same). The hypre matrix of the
+    // last solve is kept too: the pressure correctors and non-orthogonal passes of a time
+    // step solve one matrix several times. All decisions are the same on every rank: the
+    // counter is, and a matrix is the same only if it is on every rank.
+    AmgHierarchy* kept = s.amgCache.get();
+    auto everywhere = [&](bool b) { return !m.comm.any(!b); };
+    if (kept && kept->mesh != &m) kept->reset();
+    const bool sameAsSetup = kept && everywhere(kept->setupMatrix.holds(A));
+    const bool reuse = kept && kept->amg && (sameAsSetup || kept->uses < s.amgReuse);
+    HYPRE_IJMatrix ij = nullptr, own = nullptr; // own: assembled here, not kept
+    if (sameAsSetup) {
+        ij = kept->setupMatrix.A;
+    } else if (kept && everywhere(kept->lastMatrix.holds(A))) {
+        ij = kept->lastMatrix.A;
+    } else {
+        ij = assemble(A, rn);
+        if (kept)
+            kept->lastMatrix.keep(ij, A);
+        else
+            own = ij;
+    }
     HYPRE_Solver amg = nullptr;
     if (reuse) {
         amg = kept->amg;
     } else {
-        if (kept) kept->reset();
+        if (kept && kept->amg) {
+            HYPRE_BoomerAMGDestroy(kept->amg);
+            kept->amg = nullptr;
+        }
         amg = makeAmg(A.mesh().dimension == 3);
     }
+    HYPRE_ParCSRMatrix parA;
+    HYPRE_ParVector parB, parX;
+    HYPRE_IJMatrixGetObject(ij, reinterpret_cast<void**>(&parA));
+    HYPRE_IJVectorGetObject(v.b, reinterpret_cast<void**>(&parB));
+    HYPRE_IJVectorGetObject(v.x, reinterpret_cast<void**>(&parX));
     const auto setup = reuse ? reinterpret_cast<HYPRE_PtrToSolverFcn>(keptSetup)
                              : reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSetup);
     const auto apply = reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSolve);
@@ -218,17 +277,19 @@ SolverStats solveHypreAmg(const LduMatrix& A, std::vector<double>& x, const std:
         if (!reuse) { // keep the new setup and the matrix its finest level refers to
             kept->mesh = &m;
             kept->amg = amg;
-            kept->A = sys.A;
-            sys.A = nullptr;
+            kept->uses = 0;
+            if (ij == kept->lastMatrix.A) std::swap(kept->setupMatrix, kept->lastMatrix);
+            kept->lastMatrix.reset();
         }
         ++kept->uses;
     } else {
         HYPRE_BoomerAMGDestroy(amg);
     }
+    if (own) HYPRE_IJMatrixDestroy(own);
     HYPRE_ClearAllErrors(); // a non-converged Krylov solve is reported by our own residual
 
     std::vector<double> dx(n);
-    HYPRE_IJVectorGetValues(sys.x, static_cast<HYPRE_Int>(n), rn.rows.data(), dx.data());
+    HYPRE_IJVectorGetValues(v.x, static_cast<HYPRE_Int>(n), rn.rows.data(), dx.data());
     Label bad = -1;
     for (std::size_t c = 0; c < n && bad < 0; ++c)
         if (!std::isfinite(dx[c])) bad = static_cast<Label>(c);

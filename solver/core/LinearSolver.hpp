@@ -28,9 +28,12 @@ struct SolverSettings {
     double tolerance = 1e-12;           ///< absolute, on the normalised residual
     double relativeTolerance = 0.01;    ///< relative to the initial residual
     int maxIterations = 1000;
-    /// AMG only: solves that share one BoomerAMG setup (1 = set up for every solve). The
-    /// setup is kept in `amgCache` (shared by copies of these settings), built on the matrix
-    /// of the first of them; later solves use it as the preconditioner of their own matrix.
+    /// AMG only: solves that share one BoomerAMG setup (1 = set up for every new matrix).
+    /// The setup is kept in `amgCache` (shared by copies of these settings), built on the
+    /// matrix of the first of them; later solves use it as the preconditioner of their own
+    /// matrix. A solve of the very matrix the setup was built on always reuses it (a new
+    /// setup would be the same), and the hypre copy of the last solve's matrix is kept for
+    /// the next solve if that has the same matrix. Without a cache every solve sets up anew.
     int amgReuse = 1;
     std::shared_ptr<AmgHierarchy> amgCache = nullptr;
 };

@@ -101,7 +101,8 @@ Schema linearSolver(std::vector<std::string> solvers, std::vector<std::string> p
         fields.push_back(withDefault(
             "amg_reuse", integer().ge(1), "1",
             "Solves that share one AMG setup (preconditioner amg): the setup is built on the "
-            "first of them and preconditions the later ones (1 = set up for every solve)."));
+            "first of them and preconditions the later ones (1 = set up for every new matrix; "
+            "solves of the matrix a setup was built on always reuse it)."));
     return mapOf(std::move(fields));
 }
 

@@ -279,7 +279,7 @@ core::SolverSettings linearSettings(const DeckNode& n) {
     s.relativeTolerance = n["relative_tolerance"].number();
     s.maxIterations = n["max_iterations"].integer();
     if (n.has("amg_reuse")) s.amgReuse = static_cast<int>(n["amg_reuse"].integer());
-    if (s.amgReuse > 1) s.amgCache = core::makeAmgHierarchy();
+    if (s.preconditioner == "amg") s.amgCache = core::makeAmgHierarchy();
     return s;
 }
 
