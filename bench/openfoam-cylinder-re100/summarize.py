@@ -14,6 +14,7 @@ for freerun's forces.csv); they are also written to CASE/shedding.json.
 import argparse
 import glob
 import json
+import time
 import os
 import re
 import subprocess
@@ -87,6 +88,48 @@ def courant_numbers(log, t_start):
     return all_max, at, mean_at_max, window_max
 
 
+SECTION = ('<!-- bench:cylinder-re100 begin -->', '<!-- bench:cylinder-re100 end -->')
+
+
+def write_doc_section(a, fr, of):
+    """Replaces the text between the SECTION markers of a.doc with the side-by-side table."""
+    scheme = {'Euler': ('Euler', 'BDF1'), 'backward': ('backward', 'BDF2')}.get(a.ddt, (a.ddt, a.ddt))
+    rows = [('wall time, whole run (s)', a.freerun_wall_time, a.wall_time, '%.1f')]
+    if a.steps:
+        rows.append(('time per step (ms)', 1e3 * a.freerun_wall_time / a.steps,
+                     1e3 * a.wall_time / a.steps, '%.2f'))
+    rows += [('St', fr['strouhal'], of['strouhal'], '%.5f'),
+             ('mean Cd', fr['drag']['mean'], of['drag']['mean'], '%.5f'),
+             ('Cl amplitude', fr['lift']['amplitude'], of['lift']['amplitude'], '%.5f')]
+    lines = [SECTION[0],
+             'Measured %s by `FREERUN_SIDE=1 bash bench/openfoam-cylinder-re100/Allrun` on this '
+             '%d-core machine (load average %s), one after the other, one thread each: '
+             'cases/cylinder-re100 (12 288 cells), one outer and two pressure correctors, one '
+             'non-orthogonal corrector%s. OpenFOAM v1912 pimpleFoam with %s, freerun with %s '
+             '(the like-for-like pair). OpenFOAM: GAMG for p (tolerance 1e-7, relTol 0.01, '
+             'pFinal 0), GaussSeidel for U to 1e-8; freerun: the deck\'s defaults (BoomerAMG-PCG '
+             'for p, DILU-BiCGStab for U, both relTol 0.01). St, Cd and Cl are the statistics '
+             'over t >= %g s (`freerun shedding` for both).'
+             % (time.strftime('%Y-%m-%d'), os.cpu_count(), a.load or 'not recorded',
+                ', %d steps' % a.steps if a.steps else '', scheme[0], scheme[1], a.t_start),
+             '',
+             '| | pimpleFoam | freerun | freerun / pimpleFoam |',
+             '|---|---|---|---|']
+    for name, x, y, fmt in rows:
+        lines.append('| %s | %s | %s | %.4f |' % (name, fmt % y, fmt % x, x / y))
+    lines.append(SECTION[1])
+    with open(a.doc) as f:
+        doc = f.read()
+    if SECTION[0] not in doc or SECTION[1] not in doc:
+        sys.exit('summarize.py: %s has no %s ... %s section' % (a.doc, *SECTION))
+    head, rest = doc.split(SECTION[0], 1)
+    tail = rest.split(SECTION[1], 1)[1]
+    tmp = a.doc + '.tmp'
+    with open(tmp, 'w') as f:
+        f.write(head + '\n'.join(lines) + tail)
+    os.replace(tmp, a.doc)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split('\n')[0])
     ap.add_argument('case', nargs='?', default='.')
@@ -97,6 +140,10 @@ def main():
     ap.add_argument('--freerun', default='freerun', help='the freerun executable')
     ap.add_argument('--compare', help="freerun's shedding.json of the same case: print both")
     ap.add_argument('--freerun-wall-time', type=float, help="freerun's wall time in s")
+    ap.add_argument('--doc', help='with --compare: rewrite the cylinder section of this '
+                    'Markdown file (docs/performance.md)')
+    ap.add_argument('--steps', type=int, help='time steps of each run (time per step)')
+    ap.add_argument('--load', default='', help='load averages at the start and the end, reported')
     a = ap.parse_args()
 
     t, cd, cl = read_force_coefficients(a.case)
@@ -146,6 +193,8 @@ def main():
         if a.wall_time and a.freerun_wall_time:
             out.append('%-28s %9.1f  %9.1f   %.3f' % ('wall time (s, 1 thread)', a.freerun_wall_time,
                                                       a.wall_time, a.freerun_wall_time / a.wall_time))
+    if a.doc and a.compare and s is not None:
+        write_doc_section(a, fr, of)
     text = '\n'.join(out) + '\n'
     name = 'comparison.txt' if a.compare else 'summary.txt'
     with open(os.path.join(a.case, name), 'w') as f:
