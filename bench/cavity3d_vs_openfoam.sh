@@ -282,7 +282,8 @@ if ("fr", np_) in runs:
     runs["fr", np_]["ke"] = sN["volume_integrals"]["kinetic_energy"]
 
 # mean linear iterations per solve of freerun's serial run (residuals.csv: the largest
-# BiCGStab count of the three U components, the PCG count of the one p solve)
+# BiCGStab count of the three U components, which are solved together, the PCG count of
+# the one p solve)
 rows = list(csv.DictReader(open(f"{work}/fr1/residuals.csv")))
 itU = sum(float(x["iterations_U"]) for x in rows) / len(rows)
 itP = sum(float(x["iterations_p"]) for x in rows) / len(rows)
@@ -318,9 +319,9 @@ own = [
      "correction; cell gather", 188, 186),
     ("UEqn = convection - diffusion (read-modify-write of one, read of the other)", 168, 48),
     ("implicit relaxation (sum |off-diagonal|, diag, bDiag, source, U)", 164, 26),
-    ("full = UEqn copy, source -= V grad p, x and b", 208, 32),
-    ("3 U solves, setup: matrix copy, diag + bDiag, x/b, Ax, residual norm (sum of "
-     "off-diagonals), DILU factors, BiCGStab vectors, copy back into U", 3 * 432, 3 * 116),
+    ("U solve (the three components together, Vec3 values), setup: D = diag + bDiag and "
+     "b = source - V grad p, Ax, r, residual norms (mean, sum of off-diagonals), DILU "
+     "factors, BiCGStab vectors", 728, 78),
     ("pressure-equation inputs: A, rAU, H(U), HbyA, H1 = sum of off-diagonals, rAtU", 320, 60),
     ("face fluxes: phiHbyA, rA_f, Majumdar relaxation term, SIMPLEC shift, div phiHbyA", 204, 306),
     ("pressure matrix: Laplacian (zero fill, face loop, gather), copy, negation, pPrev", 140, 194),
@@ -328,8 +329,10 @@ own = [
      "non-zero, written and copied by IJMatrixSetValues/Assemble), update, final residual", 352, 238),
     ("flux correction (laplacianFlux), phi = phiHbyA - flux, continuity error, U = HbyA - rA grad p", 116, 130),
 ]
-bicg = (384, 132)  # one BiCGStab-DILU iteration: 4 dots, 2 sumMag, 3 vector updates,
-                   # 2 DILU applications (forward + backward sweep), 2 products A x
+bicg = (3 * 384, 132)  # one BiCGStab-DILU iteration of the three components together: 4
+                       # dots, 2 sumMag, 3 vector updates, 2 DILU applications (forward +
+                       # backward sweep), 2 products A x; Vec3 cell arrays, the face
+                       # coefficients read once for all three
 # hypre BoomerAMG-PCG, not counted from hypre's code but estimated: a pass over the fine
 # matrix is 12 B per non-zero (value + 4-byte column), 1 + 2 per internal face per row;
 # C_op = operator complexity (all levels / fine non-zeros); a V-cycle is 5 matrix passes per
@@ -343,7 +346,7 @@ S = float(os.environ.get("AMG_SETUP_PASSES", "20"))
 fpc = internal / cells
 per = lambda c, f: c + f * fpc          # B per cell at this mesh's faces per cell
 mat = per(12, 24)
-own_b = sum(per(c, f) for _, c, f in own) + 3 * itU * per(*bicg)
+own_b = sum(per(c, f) for _, c, f in own) + itU * per(*bicg)
 amg_setup = S * C_op * mat
 amg_iter = C_op * (5 * mat + 120 + 168) + per(132, 24)
 amg_b = amg_setup + itP * amg_iter
@@ -407,8 +410,8 @@ mod.append("| part of a freerun SIMPLEC iteration | bytes per cell | share |")
 mod.append("|---|---|---|")
 groups = [("freerun's own kernels: assembly, gradients, fluxes, corrections (counted)",
            sum(per(c, f) for _, c, f in own)),
-          (f"BiCGStab-DILU iterations of the 3 U solves ({itU:.2f} per solve, counted)",
-           3 * itU * per(*bicg)),
+          (f"BiCGStab-DILU iterations of the U solve ({itU:.2f} per solve, counted)",
+           itU * per(*bicg)),
           (f"hypre AMG setup (estimated: {S:g} matrix passes × C_op {C_op:g})", amg_setup),
           (f"hypre PCG-AMG iterations ({itP:.2f} per solve, estimated)", itP * amg_iter)]
 for name, b in groups:
@@ -469,8 +472,9 @@ print("@@DETAIL@@")
 print(f"per-kernel count (B per cell + B per internal face x {fpc:.3f} internal faces per cell):")
 for name, c, f in own:
     print(f"  {per(c, f):7.0f}  = {c:4d} + {f:3d} x {fpc:.2f}  {name}")
-print(f"  {3 * itU * per(*bicg):7.0f}  = 3 x {itU:.2f} x ({bicg[0]} + {bicg[1]} x {fpc:.2f})  "
-      f"BiCGStab-DILU iterations (4 dots, 2 sumMag, 3 updates, 2 DILU applications, 2 A x)")
+print(f"  {itU * per(*bicg):7.0f}  = {itU:.2f} x ({bicg[0]} + {bicg[1]} x {fpc:.2f})  "
+      f"BiCGStab-DILU iterations of the 3 components together (4 dots, 2 sumMag, 3 updates, "
+      f"2 DILU applications, 2 A x)")
 print(f"  {amg_setup:7.0f}  hypre AMG setup, estimated: {S:g} x C_op {C_op:g} x fine matrix "
       f"{mat:.0f} B/cell (12 B per non-zero)")
 print(f"  {itP * amg_iter:7.0f}  = {itP:.2f} x {amg_iter:.0f}  hypre PCG-AMG iterations, estimated")
