@@ -24,6 +24,7 @@
 #   5 minutes on 2 idle cores.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+. "$here/lib.sh" # capacity, openfoam_cavity_fields
 root="$(dirname "$here")"
 n="${N:-60}"
 np="${NP:-2}"
@@ -45,25 +46,9 @@ int='^[0-9]+$'
   { echo "bench: AMG_REUSE and REPEAT must be integers >= 1"; exit 2; }
 /usr/bin/python3 -c "import sys; v = float(sys.argv[1]); sys.exit(0 if v > 0 and v == v and v != float('inf') else 1)" "$dt" 2> /dev/null ||
   { echo "bench: DT must be a number > 0 (the time step in s)"; exit 2; }
-# absolute paths: the runs change directory
-[[ "$exe" == */* ]] && exe="$(realpath -m "$exe")"
 doc="$(realpath -m "$doc")"
-export WM_PROJECT_DIR=/usr/share/openfoam
-# one thread per process: serial is one core, NP ranks are NP cores
-export OMP_NUM_THREADS=1
-# mpirun as root (CI and these machines run as root), also for the mpirun freerun starts
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-export OMPI_MCA_rmaps_base_oversubscribe=1
+openfoam_side_by_side_setup pimpleFoam
 py=/usr/bin/python3
-
-for t in pimpleFoam decomposePar reconstructPar mpirun; do
-  command -v "$t" > /dev/null || { echo "bench: $t missing (apt-get install openfoam openmpi-bin)"; exit 2; }
-done
-if [ ! -x "$exe" ]; then
-  if [ -n "${FREERUN:-}" ]; then echo "bench: FREERUN=$exe is not an executable"; exit 2; fi
-  echo "bench: $exe missing, building it (cmake --preset release)"
-  (cd "$root" && cmake --preset release > /dev/null && cmake --build --preset release --target freerun)
-fi
 work="$(mktemp -d /tmp/freerun-bench-cavity3d-transient.XXXX)"
 load0="$(cut -d' ' -f1 /proc/loadavg)"  # the timings mean little on a loaded machine
 echo "bench: load average $load0 at the start"
@@ -73,23 +58,6 @@ echo "bench: ${n}^3 = $((n * n * n)) cells, $s1 and $s2 steps of $dt s, serial a
 end1=$($py -c "print(repr(round($s1 * $dt, 12)))")
 end2=$($py -c "print(repr(round($s2 * $dt, 12)))")
 
-# What the machine gives two processes at a time (a shared VM may give less than 2 cores),
-# the measure of bench/strong_scaling.sh: a CPU-bound loop alone and as two copies at once;
-# capacity = 2 t(alone) / t(two at once). It bounds the speed-up of the NP-rank runs.
-capacity() {
-  $py - <<'PY'
-import subprocess, sys, time
-loop = "s=0\nfor i in range(20_000_000): s+=i"
-def run(k):
-    t = time.monotonic()
-    ps = [subprocess.Popen([sys.executable, "-c", loop]) for _ in range(k)]
-    for p in ps: p.wait()
-    return time.monotonic() - t
-one = min(run(1) for _ in range(2))
-two = min(run(2) for _ in range(2))
-print(f"{2 * one / two:.2f}")
-PY
-}
 cap0=$(capacity)
 echo "bench: parallel capacity $cap0 (two CPU-bound processes against one; 2 = two full cores)"
 
@@ -131,36 +99,8 @@ PY
 of="$work/of"
 mkdir -p "$of/0" "$of/system"
 head='FoamFile { version 2.0; format ascii; class dictionary; object'
-cat > "$of/constant/transportProperties" <<EOF
-$head transportProperties; }
-transportModel Newtonian;
-nu [0 2 -1 0 0 0 0] 0.01;
-EOF
-cat > "$of/constant/turbulenceProperties" <<EOF
-$head turbulenceProperties; }
-simulationType laminar;
-EOF
 # at rest at t = 0, the lid moving from the first step on: the impulsive start
-cat > "$of/0/U" <<'EOF'
-FoamFile { version 2.0; format ascii; class volVectorField; object U; }
-dimensions [0 1 -1 0 0 0 0];
-internalField uniform (0 0 0);
-boundaryField
-{
-    lid   { type fixedValue; value uniform (1 0 0); }
-    walls { type noSlip; }
-}
-EOF
-cat > "$of/0/p" <<'EOF'
-FoamFile { version 2.0; format ascii; class volScalarField; object p; }
-dimensions [0 2 -2 0 0 0 0];
-internalField uniform 0;
-boundaryField
-{
-    lid   { type zeroGradient; }
-    walls { type zeroGradient; }
-}
-EOF
+openfoam_cavity_fields "$of"
 # controlDict END STEPS: fixed deltaT, one write at END (freerun writes once at time.end)
 control_dict() {
   cat <<EOF
@@ -173,21 +113,7 @@ writeFormat ascii; writePrecision 10; writeCompression off;
 timeFormat general; timePrecision 8; runTimeModifiable false;
 EOF
 }
-# Schemes as the steady benchmark: leastSquares (weights 1/|d|^2) is freerun's
-# convection_gradient; freerun's unweighted least squares for grad p has no OpenFOAM twin
-# (they differ in the wall cells only here); the mesh is orthogonal, so the corrected
-# Laplacians have no correction in either code; freerun's convection is the unbounded Gauss
-# form (no div(phi) U term). Euler is freerun's bdf1.
-cat > "$of/system/fvSchemes" <<EOF
-$head fvSchemes; }
-ddtSchemes { default Euler; }
-gradSchemes { default leastSquares; }
-divSchemes { default none; div(phi,U) Gauss linearUpwind grad(U);
-             div((nuEff*dev2(T(grad(U))))) Gauss linear; }
-laplacianSchemes { default Gauss linear corrected; }
-interpolationSchemes { default linear; }
-snGradSchemes { default corrected; }
-EOF
+openfoam_cavity_schemes "$of" Euler
 # pimpleFoam solves the last pressure corrector of a step with pFinal and the momentum
 # predictor of the final outer corrector (the only one here) with UFinal: both get the
 # same relTol as the others, so every solve stops as freerun's does. No relaxationFactors:

@@ -19,6 +19,7 @@
 #   with `cmake --preset release` if missing; DOC is the markdown file to update.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+. "$here/lib.sh" # capacity, openfoam_cavity_fields
 root="$(dirname "$here")"
 n="${N:-60}"
 np="${NP:-2}"
@@ -29,25 +30,9 @@ exe="${FREERUN:-$root/build/release/freerun}"
 doc="${DOC:-$root/docs/performance.md}"
 [[ "$n" =~ ^[0-9]+$ && "$n" -ge 2 && "$np" =~ ^[0-9]+$ && "$np" -ge 2 ]] ||
   { echo "bench: N (cells per side) and NP (ranks) must be integers >= 2"; exit 2; }
-# absolute paths: the runs change directory
-[[ "$exe" == */* ]] && exe="$(realpath -m "$exe")"
 doc="$(realpath -m "$doc")"
-export WM_PROJECT_DIR=/usr/share/openfoam
-# one thread per process: serial is one core, NP ranks are NP cores
-export OMP_NUM_THREADS=1
-# mpirun as root (CI and these machines run as root), also for the mpirun freerun starts
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-export OMPI_MCA_rmaps_base_oversubscribe=1
+openfoam_side_by_side_setup simpleFoam
 py=/usr/bin/python3
-
-for t in simpleFoam decomposePar reconstructPar mpirun; do
-  command -v "$t" > /dev/null || { echo "bench: $t missing (apt-get install openfoam openmpi-bin)"; exit 2; }
-done
-if [ ! -x "$exe" ]; then
-  if [ -n "${FREERUN:-}" ]; then echo "bench: FREERUN=$exe is not an executable"; exit 2; fi
-  echo "bench: $exe missing, building it (cmake --preset release)"
-  (cd "$root" && cmake --preset release > /dev/null && cmake --build --preset release --target freerun)
-fi
 work="$(mktemp -d /tmp/freerun-bench-cavity3d.XXXX)"
 load0="$(cut -d' ' -f1 /proc/loadavg)"  # the timings mean little on a loaded machine
 echo "bench: load average $load0 at the start"
@@ -70,35 +55,7 @@ PY
 of="$work/of"
 mkdir -p "$of/0" "$of/system"
 head='FoamFile { version 2.0; format ascii; class dictionary; object'
-cat > "$of/constant/transportProperties" <<EOF
-$head transportProperties; }
-transportModel Newtonian;
-nu [0 2 -1 0 0 0 0] 0.01;
-EOF
-cat > "$of/constant/turbulenceProperties" <<EOF
-$head turbulenceProperties; }
-simulationType laminar;
-EOF
-cat > "$of/0/U" <<'EOF'
-FoamFile { version 2.0; format ascii; class volVectorField; object U; }
-dimensions [0 1 -1 0 0 0 0];
-internalField uniform (0 0 0);
-boundaryField
-{
-    lid   { type fixedValue; value uniform (1 0 0); }
-    walls { type noSlip; }
-}
-EOF
-cat > "$of/0/p" <<'EOF'
-FoamFile { version 2.0; format ascii; class volScalarField; object p; }
-dimensions [0 2 -2 0 0 0 0];
-internalField uniform 0;
-boundaryField
-{
-    lid   { type zeroGradient; }
-    walls { type zeroGradient; }
-}
-EOF
+openfoam_cavity_fields "$of"
 # controlDict END: run to END iterations (or convergence) and write once, at the end
 control_dict() {
   cat <<EOF
@@ -111,20 +68,7 @@ timeFormat general; timePrecision 6; runTimeModifiable false;
 EOF
 }
 control_dict "$max_iters" > "$of/system/controlDict"
-# leastSquares (weights 1/|d|^2) is freerun's convection_gradient; freerun's unweighted
-# least squares for grad p has no OpenFOAM twin (they differ in the wall cells only here).
-# The mesh is orthogonal, so the corrected Laplacians have no correction in either code.
-# freerun's convection is the unbounded Gauss form (no div(phi) U term).
-cat > "$of/system/fvSchemes" <<EOF
-$head fvSchemes; }
-ddtSchemes { default steadyState; }
-gradSchemes { default leastSquares; }
-divSchemes { default none; div(phi,U) Gauss linearUpwind grad(U);
-             div((nuEff*dev2(T(grad(U))))) Gauss linear; }
-laplacianSchemes { default Gauss linear corrected; }
-interpolationSchemes { default linear; }
-snGradSchemes { default corrected; }
-EOF
+openfoam_cavity_schemes "$of" steadyState
 cat > "$of/system/fvSolution" <<EOF
 $head fvSolution; }
 solvers

@@ -26,6 +26,8 @@ import sys
 import tempfile
 import time
 
+from doc_section import replace_section
+
 SOURCE = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DECK = os.path.join(SOURCE, "bench", "cavity3d.yaml")
 MARKERS = ("<!-- bench:growth begin -->", "<!-- bench:growth end -->")
@@ -115,16 +117,7 @@ def main():
     lines.append(MARKERS[1])
     table = "\n".join(lines)
     print(table)
-    with open(a.doc) as f:
-        doc = f.read()
-    if MARKERS[0] not in doc or MARKERS[1] not in doc:
-        sys.exit("growth.py: %s has no %s ... %s section" % (a.doc, *MARKERS))
-    head, rest = doc.split(MARKERS[0], 1)
-    tail = rest.split(MARKERS[1], 1)[1]
-    tmp = a.doc + ".tmp"
-    with open(tmp, "w") as f:
-        f.write(head + table + tail)
-    os.replace(tmp, a.doc)
+    replace_section(a.doc, MARKERS, table)
 
 
 if __name__ == "__main__":

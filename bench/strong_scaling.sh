@@ -12,6 +12,7 @@
 #   usage: [REPEAT=3] bash bench/strong_scaling.sh [build-dir] [iterations]
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+. "$here/lib.sh" # capacity, openfoam_cavity_fields
 root="$(dirname "$here")"
 build="${1:-$root/build}"
 iters="${2:-30}"
@@ -43,22 +44,6 @@ run() {
 # by 10-15%.
 repeat="${REPEAT:-3}"
 declare -A per start slowest
-# What the machine gives two processes at a time (a shared VM may give less than 2 cores):
-# a CPU-bound loop alone and as two copies at once; capacity = 2 t(alone) / t(two at once).
-capacity() {
-  /usr/bin/python3 - <<'PY'
-import subprocess, sys, time
-loop = "s=0\nfor i in range(20_000_000): s+=i"
-def run(n):
-    t = time.monotonic()
-    ps = [subprocess.Popen([sys.executable, "-c", loop]) for _ in range(n)]
-    for p in ps: p.wait()
-    return time.monotonic() - t
-one = min(run(1) for _ in range(2))
-two = min(run(2) for _ in range(2))
-print(f"{2 * one / two:.2f}")
-PY
-}
 cap0=$(capacity)
 for rep in $(seq "$repeat"); do
   for cfg in "1 1" "1 2" "2 1"; do

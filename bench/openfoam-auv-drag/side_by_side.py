@@ -10,6 +10,9 @@ import re
 import sys
 import time
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..'))
+from doc_section import replace_section  # noqa: E402
+
 MARKERS = ('<!-- bench:auv-drag begin -->', '<!-- bench:auv-drag end -->')
 
 
@@ -71,14 +74,7 @@ def main():
     text = '\n'.join(lines)
     print(text)
     if a.doc:
-        doc = open(a.doc).read()
-        if MARKERS[0] not in doc or MARKERS[1] not in doc:
-            sys.exit('side_by_side.py: %s has no %s ... %s section' % (a.doc, *MARKERS))
-        head, rest = doc.split(MARKERS[0], 1)
-        tail = rest.split(MARKERS[1], 1)[1]
-        with open(a.doc + '.tmp', 'w') as f:
-            f.write(head + text + tail)
-        os.replace(a.doc + '.tmp', a.doc)
+        replace_section(a.doc, MARKERS, text)
 
 
 if __name__ == '__main__':

@@ -22,6 +22,9 @@ import sys
 
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..'))
+from doc_section import replace_section  # noqa: E402
+
 
 def read_force_coefficients(case):
     """time, Cd, Cl from the forceCoeffs output, columns found by their header names."""
@@ -118,16 +121,7 @@ def write_doc_section(a, fr, of):
     for name, x, y, fmt in rows:
         lines.append('| %s | %s | %s | %.4f |' % (name, fmt % y, fmt % x, x / y))
     lines.append(SECTION[1])
-    with open(a.doc) as f:
-        doc = f.read()
-    if SECTION[0] not in doc or SECTION[1] not in doc:
-        sys.exit('summarize.py: %s has no %s ... %s section' % (a.doc, *SECTION))
-    head, rest = doc.split(SECTION[0], 1)
-    tail = rest.split(SECTION[1], 1)[1]
-    tmp = a.doc + '.tmp'
-    with open(tmp, 'w') as f:
-        f.write(head + '\n'.join(lines) + tail)
-    os.replace(tmp, a.doc)
+    replace_section(a.doc, SECTION, '\n'.join(lines))
 
 
 def main():
