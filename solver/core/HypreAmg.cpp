@@ -160,8 +160,12 @@ void assemble(const Mesh& m, HypreVectors& v, const std::vector<double>& rhs,
 }
 
 // BoomerAMG as a preconditioner: one V-cycle, HMIS coarsening with extended+i
-// interpolation (truncated to 4 entries) and hybrid symmetric Gauss-Seidel smoothing, the
-// settings hypre's documentation recommends for 3D scalar elliptic problems.
+// interpolation (truncated to 4 entries), the settings hypre's documentation recommends
+// for 3D scalar elliptic problems, smoothed by hybrid Gauss-Seidel forward on the way down
+// and backward on the way up: the V-cycle stays symmetric (a preconditioner for CG) with
+// half the sweeps of symmetric Gauss-Seidel on both sides. Measured on the 60^3 cavity: 4.68
+// instead of 4.00 PCG iterations per solve, 6-8 % less time per SIMPLEC iteration; on the
+// Re 100 cylinder 7 % less time per step.
 HYPRE_Solver makeAmg(bool threeD) {
     HYPRE_Solver amg;
     HYPRE_BoomerAMGCreate(&amg);
@@ -171,7 +175,9 @@ HYPRE_Solver makeAmg(bool threeD) {
     HYPRE_BoomerAMGSetPMaxElmts(amg, 4);
     HYPRE_BoomerAMGSetAggNumLevels(amg, 1); // aggressive coarsening on the first level
     HYPRE_BoomerAMGSetStrongThreshold(amg, threeD ? 0.5 : 0.25);
-    HYPRE_BoomerAMGSetRelaxType(amg, 6); // hybrid symmetric Gauss-Seidel
+    HYPRE_BoomerAMGSetRelaxType(amg, 6);         // hybrid symmetric Gauss-Seidel (coarsest)
+    HYPRE_BoomerAMGSetCycleRelaxType(amg, 3, 1); // down: hybrid Gauss-Seidel forward
+    HYPRE_BoomerAMGSetCycleRelaxType(amg, 4, 2); // up: hybrid Gauss-Seidel backward
     HYPRE_BoomerAMGSetNumSweeps(amg, 1);
     HYPRE_BoomerAMGSetMaxIter(amg, 1);
     HYPRE_BoomerAMGSetTol(amg, 0.0);
