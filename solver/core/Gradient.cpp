@@ -107,17 +107,26 @@ void GradientScheme::build() const {
 
 namespace {
 using Mat3 = Eigen::Matrix3d;
-inline Vec3 outer(const Vec3& d, double v) {
-    return d * v;
+// acc += d v^T element by element: each element takes the one product and the one sum it
+// takes through a temporary d v^T, without the temporary, which the compiler built on the
+// stack with mixed store widths so that the loads summing it stalled (half the time of the
+// least-squares loop)
+inline void addOuter(Vec3& acc, const Vec3& d, double v) {
+    acc += d * v;
 }
-inline Mat3 outer(const Vec3& d, const Vec3& v) {
-    return d * v.transpose();
+inline void addOuter(Mat3& acc, const Vec3& d, const Vec3& v) {
+    for (int j = 0; j < 3; ++j) acc.col(j) += d * v[j];
 }
 inline void project(Vec3& g, const Vec3& n) {
     g -= n * n.dot(g);
 }
 inline void project(Mat3& g, const Vec3& n) {
     g -= n * (n.transpose() * g);
+}
+inline bool onEmptyPatch(const Mesh& m, Label boundaryFace) {
+    const Label i = boundaryFace - m.nInternalFaces();
+    return m.patches[static_cast<std::size_t>(m.boundaryFacePatch[i])].type ==
+           mesh::PatchType::empty;
 }
 } // namespace
 
@@ -127,65 +136,111 @@ inline void project(Mat3& g, const Vec3& n) {
 // least squares) cost less than a face array would in memory traffic, so each side of an
 // internal face recomputes them, from the same operands in the same order: both sides see
 // bit-identical face values.
-template <class T>
-std::vector<typename GradType<T>::type> GradientScheme::operator()(const VolField<T>& fld) const {
+template <class T> CellGradients<T> GradientScheme::operator()(const VolField<T>& fld) const {
     using G = typename GradType<T>::type;
     const Mesh& m = *mesh_;
     if (m.geometryVersion != version_) build();
+    CellGradients<T> g(static_cast<std::size_t>(m.nCellsWithGhosts()), G::Zero());
+    if (method_ != GradientMethod::gauss) {
+        leastSquares<T, 1>({this}, fld, {&g});
+        finish(fld, g);
+        return g;
+    }
     const Label nc = m.nCells;
     const Label ni = m.nInternalFaces();
-    std::vector<G> g(static_cast<std::size_t>(m.nCellsWithGhosts()), G::Zero());
     const auto& x = fld.cells;
     const bool project2D = emptyNormal_.squaredNorm() > 0;
-    auto emptyFace = [&](Label f) {
-        return m.patches[static_cast<std::size_t>(m.boundaryFacePatch[f - ni])].type ==
-               mesh::PatchType::empty;
+#pragma omp parallel for schedule(static) if (nc > minParallelLoop())
+    for (Label c = 0; c < nc; ++c) {
+        G acc = G::Zero();
+        forEachCellFace(m, c, [&](Label f, bool owned) {
+            if (f < ni) {
+                const double w = m.weight[f];
+                const T xf = w * x[m.owner[f]] + (1 - w) * x[m.neighbour[f]];
+                // a + (-b) is a - b exactly
+                addOuter(acc, owned ? m.Sf[f] : Vec3(-m.Sf[f]), xf);
+            } else if (!onEmptyPatch(m, f)) {
+                addOuter(acc, m.Sf[f], fld.bface(f));
+            }
+        });
+        acc /= m.V[c];
+        if (project2D) project(acc, emptyNormal_);
+        g[c] = acc;
+    }
+    finish(fld, g);
+    return g;
+}
+
+// One pass for several fits: they differ only in the weight of a face's difference, so one
+// read of the addressing, the geometry and the cell values serves all (two fits of grad U:
+// a fifth less time than two passes). Each fit sums exactly the terms it sums alone, in the
+// same order.
+template <class T, std::size_t N>
+void GradientScheme::leastSquares(const std::array<const GradientScheme*, N>& schemes,
+                                  const VolField<T>& fld,
+                                  const std::array<CellGradients<T>*, N>& g) {
+    using G = typename GradType<T>::type;
+    const Mesh& m = *schemes[0]->mesh_;
+    std::array<bool, N> weighted;
+    for (std::size_t i = 0; i < N; ++i) {
+        if (m.geometryVersion != schemes[i]->version_) schemes[i]->build();
+        weighted[i] = schemes[i]->method_ == GradientMethod::leastSquaresWeighted;
+    }
+    const Label nc = m.nCells;
+    const Label ni = m.nInternalFaces();
+    const auto& x = fld.cells;
+    const Vec3& n2D = schemes[0]->emptyNormal_; // a property of the mesh
+    const bool project2D = n2D.squaredNorm() > 0;
+    // the fit's term of a face with difference dx along d: d dx, or d dx / |d|^2
+    auto addTerm = [](G& acc, bool w, const Vec3& d, const T& dx) {
+        addOuter(acc, w ? Vec3(d / d.squaredNorm()) : d, dx);
     };
-    if (method_ == GradientMethod::gauss) {
 #pragma omp parallel for schedule(static) if (nc > minParallelLoop())
-        for (Label c = 0; c < nc; ++c) {
-            G acc = G::Zero();
-            forEachCellFace(m, c, [&](Label f, bool owned) {
-                if (f < ni) {
-                    const double w = m.weight[f];
-                    const T xf = w * x[m.owner[f]] + (1 - w) * x[m.neighbour[f]];
-                    const G flux = outer(m.Sf[f], xf);
-                    if (owned)
-                        acc += flux;
-                    else
-                        acc -= flux;
-                } else if (!emptyFace(f)) {
-                    acc += outer(m.Sf[f], fld.bface(f));
-                }
-            });
-            acc /= m.V[c];
-            if (project2D) project(acc, emptyNormal_);
-            g[c] = acc;
-        }
-    } else {
-        const bool weighted = method_ == GradientMethod::leastSquaresWeighted;
-#pragma omp parallel for schedule(static) if (nc > minParallelLoop())
-        for (Label c = 0; c < nc; ++c) {
-            G acc = G::Zero();
-            forEachCellFace(m, c, [&](Label f, bool) {
-                const Vec3& d = m.delta[f];
-                if (f < ni) {
-                    // the same r for owner and neighbour: d and the difference both flip
-                    const G r = outer(Vec3(weighted ? Vec3(d / d.squaredNorm()) : d),
-                                      T(x[m.neighbour[f]] - x[m.owner[f]]));
-                    acc += r;
-                } else if (!emptyFace(f)) {
-                    acc += outer(Vec3(weighted ? Vec3(d / d.squaredNorm()) : d),
-                                 T(fld.bface(f) - x[c]));
-                }
-            });
-            G gc = (lsInverse_[c] * acc).eval();
-            if (project2D) project(gc, emptyNormal_);
-            g[c] = gc;
+    for (Label c = 0; c < nc; ++c) {
+        std::array<G, N> acc;
+        acc.fill(G::Zero());
+        forEachCellFace(m, c, [&](Label f, bool) {
+            const Vec3& d = m.delta[f];
+            if (f < ni) {
+                // the same term for owner and neighbour: d and the difference both flip
+                const T dx = x[m.neighbour[f]] - x[m.owner[f]];
+                for (std::size_t i = 0; i < N; ++i) addTerm(acc[i], weighted[i], d, dx);
+            } else if (!onEmptyPatch(m, f)) {
+                const T dx = fld.bface(f) - x[c];
+                for (std::size_t i = 0; i < N; ++i) addTerm(acc[i], weighted[i], d, dx);
+            }
+        });
+        for (std::size_t i = 0; i < N; ++i) {
+            G gc = (schemes[i]->lsInverse_[c] * acc[i]).eval();
+            if (project2D) project(gc, n2D);
+            (*g[i])[c] = gc;
         }
     }
+}
+
+template <class T> void GradientScheme::finish(const VolField<T>& fld, CellGradients<T>& g) const {
     if (limiter_ != GradientLimiter::none) limit(fld, g);
-    m.halo.exchange(g); // face loops use the gradient on both sides of processor faces
+    mesh_->halo.exchange(g); // face loops use the gradient on both sides of processor faces
+}
+
+template <class T>
+std::pair<CellGradients<T>, CellGradients<T>>
+gradients(const GradientScheme& a, const GradientScheme& b, const VolField<T>& f) {
+    using G = typename GradType<T>::type;
+    if (&a.mesh() != &b.mesh())
+        throw std::logic_error("gradients: two schemes on one mesh expected");
+    if (a.method_ == b.method_ && a.limiter_ == b.limiter_) {
+        CellGradients<T> g = a(f);
+        return {g, g};
+    }
+    if (a.method_ == GradientMethod::gauss || b.method_ == GradientMethod::gauss)
+        return {a(f), b(f)};
+    const auto n = static_cast<std::size_t>(a.mesh().nCellsWithGhosts());
+    std::pair<CellGradients<T>, CellGradients<T>> g{CellGradients<T>(n, G::Zero()),
+                                                    CellGradients<T>(n, G::Zero())};
+    GradientScheme::leastSquares<T, 2>({&a, &b}, f, {&g.first, &g.second});
+    a.finish(f, g.first);
+    b.finish(f, g.second);
     return g;
 }
 
@@ -193,9 +248,7 @@ std::vector<typename GradType<T>::type> GradientScheme::operator()(const VolFiel
 // within the min/max of the cell and its neighbours. One cell gather: the bounds, then the
 // factor over the cell's faces, then the scaling of the cell's own gradient (min and max are
 // exact, so the result is independent of any order).
-template <class T>
-void GradientScheme::limit(const VolField<T>& fld,
-                           std::vector<typename GradType<T>::type>& g) const {
+template <class T> void GradientScheme::limit(const VolField<T>& fld, CellGradients<T>& g) const {
     const Mesh& m = *mesh_;
     constexpr int nc = Components<T>::n;
     const Label ncell = m.nCells;
@@ -252,7 +305,11 @@ void GradientScheme::limit(const VolField<T>& fld,
     }
 }
 
-template std::vector<Vec3> GradientScheme::operator()(const VolField<double>&) const;
-template std::vector<Eigen::Matrix3d> GradientScheme::operator()(const VolField<Vec3>&) const;
+template CellGradients<double> GradientScheme::operator()(const VolField<double>&) const;
+template CellGradients<Vec3> GradientScheme::operator()(const VolField<Vec3>&) const;
+template std::pair<CellGradients<double>, CellGradients<double>>
+gradients(const GradientScheme&, const GradientScheme&, const VolField<double>&);
+template std::pair<CellGradients<Vec3>, CellGradients<Vec3>>
+gradients(const GradientScheme&, const GradientScheme&, const VolField<Vec3>&);
 
 } // namespace freerun::core

@@ -5,7 +5,9 @@
 
 #include "Field.hpp"
 
+#include <array>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace freerun::core {
@@ -17,15 +19,25 @@ enum class GradientLimiter { none, barthJespersen, venkatakrishnan };
 GradientMethod gradientMethodFromString(const std::string& s);
 GradientLimiter gradientLimiterFromString(const std::string& s);
 
+/// Cell gradients of a field of T, owned and ghost cells.
+template <class T> using CellGradients = std::vector<typename GradType<T>::type>;
+
 /// Precomputed geometry of a gradient scheme (least-squares inverse matrices), built once
 /// per mesh motion: rebuilt on first use after Mesh::geometryVersion changed.
 class GradientScheme {
 public:
     GradientScheme(const Mesh& m, GradientMethod method,
                    GradientLimiter limiter = GradientLimiter::none);
-    template <class T>
-    std::vector<typename GradType<T>::type> operator()(const VolField<T>& f) const;
+    template <class T> CellGradients<T> operator()(const VolField<T>& f) const;
     const Mesh& mesh() const { return *mesh_; }
+
+    /// {a(f), b(f)}, bit for bit, for two schemes on the same mesh. Two least-squares
+    /// schemes of different methods share one pass over the faces: each face difference is
+    /// read once and enters both fits, each summed in the order it has alone. The same
+    /// scheme twice is evaluated once; Gauss with another method, in turn.
+    template <class T>
+    friend std::pair<CellGradients<T>, CellGradients<T>>
+    gradients(const GradientScheme& a, const GradientScheme& b, const VolField<T>& f);
 
 private:
     const Mesh* mesh_;
@@ -35,9 +47,19 @@ private:
     mutable Vec3 emptyNormal_ = Vec3::Zero(); ///< 2D: the direction without gradient
     mutable std::uint64_t version_ = 0;       ///< Mesh::geometryVersion built at
     void build() const;
-    template <class T>
-    void limit(const VolField<T>& f, std::vector<typename GradType<T>::type>& g) const;
+    /// The unlimited least-squares fits of N schemes on one mesh, from one pass over the
+    /// faces, into g[i] (owned cells).
+    template <class T, std::size_t N>
+    static void leastSquares(const std::array<const GradientScheme*, N>& schemes,
+                             const VolField<T>& f, const std::array<CellGradients<T>*, N>& g);
+    /// Limiting, then the halo exchange: what every gradient ends with.
+    template <class T> void finish(const VolField<T>& f, CellGradients<T>& g) const;
+    template <class T> void limit(const VolField<T>& f, CellGradients<T>& g) const;
 };
+
+template <class T>
+std::pair<CellGradients<T>, CellGradients<T>>
+gradients(const GradientScheme& a, const GradientScheme& b, const VolField<T>& f);
 
 /// Unit normal of the mesh's empty direction (zero for 3D meshes).
 Vec3 emptyDirection(const Mesh& m);

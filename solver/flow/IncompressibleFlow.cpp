@@ -387,9 +387,13 @@ Residuals IncompressibleFlow::outerIteration(bool transient, double alphaU, doub
     const std::vector<double> phiPrev = phi;
 
     // ---- momentum predictor
-    const auto gradU = grad_(U);
-    FvMatrix<Vec3> UEqn = fvm::div(relativeFlux(), U, s_.convection, gradConvection_(U)) -
-                          fvm::laplacian(nuFace_, U, gradU);
+    // grad U of both schemes from one pass over the faces: the plain fit for the
+    // non-orthogonal, skewness and transposed-stress terms, the 1/|d|^2-weighted one for the
+    // upwind reconstruction (not kept: it is the size of a field of matrices)
+    auto [gradU, gradUUpwind] = gradients(grad_, gradConvection_, U);
+    FvMatrix<Vec3> UEqn =
+        fvm::div(relativeFlux(), U, s_.convection, gradUUpwind) - fvm::laplacian(nuFace_, U, gradU);
+    std::vector<Eigen::Matrix3d>().swap(gradUUpwind);
     // the transposed part of the viscous stress, div(nu (grad U)^T), vanishes for
     // constant nu and solenoidal U; with an eddy viscosity it is the explicit
     // div(nu_eff dev2((grad U)^T)) (the trace part removed, as OpenFOAM's divDevReff)

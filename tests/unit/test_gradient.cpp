@@ -15,8 +15,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <functional>
 #include <random>
+#include <string>
 
 using namespace freerun;
 using namespace freerun::core;
@@ -60,6 +62,44 @@ TEST(Gradient, LeastSquaresExactForLinearFieldOnPerturbedBox) {
     std::printf("least squares, perturbed 8^3 box: max |g - g_exact| = %.3e (all cells)\n", err);
     // first-order exact by construction; round-off of a 3x3 solve with |g| ~ 3
     EXPECT_LT(err, 1e-12);
+}
+
+// The momentum predictor takes grad U of two schemes from one pass over the faces; the
+// converged results and restarts stay the same only if each is what the scheme gives alone,
+// to the last bit.
+TEST(Gradient, TwoSchemesAtOnceEqualEachAloneBitForBit) {
+    auto f = [](const Vec3& p) { return std::sin(3.0 * p.x()) * std::cos(2.0 * p.y()) + p.z(); };
+    auto u = [&](const Vec3& p) -> Vec3 { return {f(p), p.x() * p.y(), std::exp(p.z() - p.x())}; };
+    const GradientMethod methods[] = {GradientMethod::gauss, GradientMethod::leastSquares,
+                                      GradientMethod::leastSquaresWeighted};
+    const GradientLimiter limiters[] = {GradientLimiter::none, GradientLimiter::barthJespersen,
+                                        GradientLimiter::venkatakrishnan};
+    auto same = [](const auto& x, const auto& y) {
+        return x.size() == y.size() &&
+               std::equal(x.begin(), x.end(), y.begin(), [](const auto& p, const auto& q) {
+                   return std::memcmp(p.data(), q.data(), sizeof(p)) == 0;
+               });
+    };
+    for (const bool twoD : {false, true}) {
+        const Mesh m = twoD ? box({9, 8, 1}, 0.2, true) : box({7, 6, 5}, 0.25);
+        const ScalarField s = sampled<double>(m, f);
+        const VectorField U = sampled<Vec3>(m, u);
+        for (auto ma : methods)
+            for (auto mb : methods)
+                for (auto la : limiters)
+                    for (auto lb : limiters) {
+                        const GradientScheme a(m, ma, la), b(m, mb, lb);
+                        const auto [sa, sb] = gradients(a, b, s);
+                        const auto [ua, ub] = gradients(a, b, U);
+                        const std::string what = std::to_string(int(ma)) + std::to_string(int(la)) +
+                                                 " with " + std::to_string(int(mb)) +
+                                                 std::to_string(int(lb)) + (twoD ? " 2D" : " 3D");
+                        EXPECT_TRUE(same(sa, a(s))) << what;
+                        EXPECT_TRUE(same(sb, b(s))) << what;
+                        EXPECT_TRUE(same(ua, a(U))) << what;
+                        EXPECT_TRUE(same(ub, b(U))) << what;
+                    }
+    }
 }
 
 TEST(Gradient, GaussExactForLinearFieldOnUniformBoxNotOnPerturbed) {

@@ -120,6 +120,14 @@ std::vector<double> allKernels() {
             put(out, gs);
             put(out, gu);
         }
+    // two least-squares fits from one pass (the momentum predictor's grad U)
+    for (auto limiter : {GradientLimiter::none, GradientLimiter::venkatakrishnan}) {
+        const GradientScheme a(m, GradientMethod::leastSquares, limiter),
+            b(m, GradientMethod::leastSquaresWeighted, limiter);
+        const auto [ga, gb] = gradients(a, b, u);
+        put(out, ga);
+        put(out, gb);
+    }
     const std::vector<double> gamma(static_cast<std::size_t>(m.nFaces()), 0.01);
     for (auto scheme :
          {ConvectionScheme::upwind, ConvectionScheme::linear, ConvectionScheme::linearUpwind,
