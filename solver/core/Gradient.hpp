@@ -6,6 +6,7 @@
 #include "Field.hpp"
 
 #include <array>
+#include <cstring>
 #include <string>
 #include <utility>
 #include <vector>
@@ -60,6 +61,42 @@ private:
 template <class T>
 std::pair<CellGradients<T>, CellGradients<T>>
 gradients(const GradientScheme& a, const GradientScheme& b, const VolField<T>& f);
+
+/// A field's values (cells with ghosts, boundary faces) and its mesh's geometry at one
+/// moment: whether a gradient taken then still holds. Fields are public arrays with many
+/// writers (solvers, boundary updates, restarts, recovery from divergence), so comparing
+/// the values, one read of them, is safer than tracking every write, and costs a fraction
+/// of the gradient, which reads them and the geometry several times over.
+template <class T> class FieldSnapshot {
+public:
+    void take(const VolField<T>& f) {
+        cells_ = f.cells;
+        boundary_ = f.boundary;
+        geometry_ = f.mesh().geometryVersion;
+        taken_ = true;
+    }
+    void clear() {
+        taken_ = false;
+        cells_.clear();
+        boundary_.clear();
+    }
+    /// Collective: whether, on every rank, f has the values taken, bit for bit, and the mesh
+    /// has not moved since.
+    bool matches(const VolField<T>& f) const {
+        auto same = [](const std::vector<T>& a, const std::vector<T>& b) {
+            return a.size() == b.size() &&
+                   (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
+        };
+        const bool mine = taken_ && geometry_ == f.mesh().geometryVersion &&
+                          same(cells_, f.cells) && same(boundary_, f.boundary);
+        return !f.mesh().comm.any(!mine);
+    }
+
+private:
+    std::vector<T> cells_, boundary_;
+    std::uint64_t geometry_ = 0;
+    bool taken_ = false;
+};
 
 /// Unit normal of the mesh's empty direction (zero for 3D meshes).
 Vec3 emptyDirection(const Mesh& m);

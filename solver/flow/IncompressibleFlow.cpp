@@ -143,6 +143,7 @@ void IncompressibleFlow::updateBackflowValues() {
 }
 
 void IncompressibleFlow::initialise() {
+    gradPOf_.clear();
     U.updateGhosts();
     p.updateGhosts();
     if (pinCell_ >= 0) pRef_ = p.cells[pinCell_];
@@ -230,6 +231,7 @@ void IncompressibleFlow::setState(const FlowState& st) {
     phiOld_ = st.phiOld;
     phiOldOld_ = st.phiOldOld;
     gradP_ = st.gradP;
+    gradPOf_.clear(); // gradP_ is the saved one; the next gradient is taken anew
     time_ = st.time;
     steps_ = st.steps;
     lastStep_ = st.lastStep;
@@ -268,7 +270,10 @@ void IncompressibleFlow::correctPressureBoundary() {
 }
 
 std::vector<Vec3> IncompressibleFlow::pressureGradient() {
-    gradP_ = grad_(p);
+    if (!gradPOf_.matches(p)) {
+        gradP_ = grad_(p);
+        gradPOf_.take(p);
+    }
     return gradP_;
 }
 

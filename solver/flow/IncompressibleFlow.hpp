@@ -221,8 +221,12 @@ private:
     std::vector<double> reconstructedFlux(const std::vector<Vec3>& u) const;
     void updateBackflowValues();
     std::vector<Vec3> gradP_; ///< latest pressure gradient (boundary extrapolation)
+    /// p as gradP_ was computed from it (empty after a restart: gradP_ came from the state)
+    core::FieldSnapshot<double> gradPOf_;
     /// Boundary values of p: its conditions, and linear extrapolation where U is fixed.
     void correctPressureBoundary();
+    /// grad p of the present p (and gradP_ := it); unchanged p since the last call, as from
+    /// the end of one outer iteration to the start of the next, reuses the last result.
     std::vector<Vec3> pressureGradient();
     std::vector<Vec3> addTransposedStress(std::vector<Vec3> source,
                                           const std::vector<Eigen::Matrix3d>& gradU) const;

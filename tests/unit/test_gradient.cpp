@@ -102,6 +102,29 @@ TEST(Gradient, TwoSchemesAtOnceEqualEachAloneBitForBit) {
     }
 }
 
+// The flow reuses grad p while p has not changed; any change of a cell, ghost or boundary
+// value, or a moved mesh, must show.
+TEST(Gradient, SnapshotTellsAnyChangeOfTheValuesOrTheGeometry) {
+    Mesh m = box({4, 3, 2}, 0.1);
+    ScalarField x = sampled<double>(m, linear);
+    FieldSnapshot<double> s;
+    EXPECT_FALSE(s.matches(x)); // nothing taken yet
+    s.take(x);
+    EXPECT_TRUE(s.matches(x));
+    x.cells[5] = std::nextafter(x.cells[5], 1e300);
+    EXPECT_FALSE(s.matches(x));
+    s.take(x);
+    x.boundary.back() = -x.boundary.back();
+    EXPECT_FALSE(s.matches(x));
+    s.take(x);
+    EXPECT_TRUE(s.matches(x));
+    ++m.geometryVersion;
+    EXPECT_FALSE(s.matches(x));
+    s.take(x);
+    s.clear();
+    EXPECT_FALSE(s.matches(x));
+}
+
 TEST(Gradient, GaussExactForLinearFieldOnUniformBoxNotOnPerturbed) {
     const Mesh m = box({6, 7, 5}, 0.0);
     const ScalarField x = sampled<double>(m, linear);
