@@ -88,6 +88,7 @@ private:
         const Mesh& m = mesh_;
         const Label nc = m.nCells, nAll = m.nCellsWithGhosts();
         const double nu = s_.nu;
+        // also the gradients of the transport equations: omega's is solved before k changes
         const auto gradK = grad_(k_);
         const auto gradW = grad_(omega_);
         std::vector<double> SuK(static_cast<std::size_t>(nc)), SpK(SuK.size()), SuW(SuK.size()),
@@ -139,9 +140,10 @@ private:
         }
         const double wFloor = 1e-12 * kInf(s_) / (s_.viscosityRatio * nu);
         std::vector<TransportResidual> res;
-        res.push_back(solveTransport(omega_, 1, phi, faceDiffusivity(gw, nu), SuW, SpW, ts, wFloor,
-                                     wallCells, wallOmega));
-        res.push_back(solveTransport(k_, 0, phi, faceDiffusivity(gk, nu), SuK, SpK, ts, 0.0));
+        res.push_back(solveTransport(omega_, gradW, 1, phi, faceDiffusivity(gw, nu), SuW, SpW, ts,
+                                     wFloor, wallCells, wallOmega));
+        res.push_back(
+            solveTransport(k_, gradK, 0, phi, faceDiffusivity(gk, nu), SuK, SpK, ts, 0.0));
         return res;
     }
 

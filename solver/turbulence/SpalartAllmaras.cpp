@@ -103,8 +103,8 @@ private:
                 wall_.cellWallFace[static_cast<std::size_t>(wallCells[i])]);
             wallValues[i] = kappa * wall_.uTau[w] * wall_.y[w];
         }
-        return {solveTransport(nuTilda_, 0, phi, faceDiffusivity(gamma, nu / sigma), Su, Sp, ts,
-                               0.0, wallCells, wallValues)};
+        return {solveTransport(nuTilda_, gradNt, 0, phi, faceDiffusivity(gamma, nu / sigma), Su, Sp,
+                               ts, 0.0, wallCells, wallValues)};
     }
 
     void computeViscosity(const VectorField&, const std::vector<Eigen::Matrix3d>&) override {

@@ -184,13 +184,12 @@ void setValues(FvMatrix<double>& eqn, const std::vector<Label>& cells,
 } // namespace
 
 TransportResidual TurbulenceModel::solveTransport(
-    ScalarField& x, std::size_t fieldIndex, const std::vector<double>& phi,
-    const std::vector<double>& gammaFace, const std::vector<double>& Su,
-    const std::vector<double>& Sp, const core::TimeStep& ts, double floor,
-    const std::vector<Label>& fixedCells, const std::vector<double>& fixedValues) {
+    ScalarField& x, const std::vector<Vec3>& gradX, std::size_t fieldIndex,
+    const std::vector<double>& phi, const std::vector<double>& gammaFace,
+    const std::vector<double>& Su, const std::vector<double>& Sp, const core::TimeStep& ts,
+    double floor, const std::vector<Label>& fixedCells, const std::vector<double>& fixedValues) {
     const Mesh& m = mesh_;
     const Label nc = m.nCells;
-    const auto gradX = grad_(x);
     FvMatrix<double> eqn =
         fvm::div(phi, x, s_.convection, gradX) - fvm::laplacian(gammaFace, x, gradX);
     if (ts.transient()) eqn += fvm::ddt(x, old_[fieldIndex], oldOld_[fieldIndex], ts);

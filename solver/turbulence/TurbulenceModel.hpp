@@ -148,9 +148,10 @@ protected:
     /// The transport equation ddt(x) + div(phi x) - div(gamma grad x) = Su + Sp x of a
     /// field, with Su (explicit, per unit volume) and Sp <= 0 (implicit) per cell; cells
     /// listed in `fixedCells` take `fixedValues` (e.g. omega next to walls). Relaxed,
-    /// solved, then bounded below by `floor`.
-    TransportResidual solveTransport(ScalarField& x, std::size_t fieldIndex,
-                                     const std::vector<double>& phi,
+    /// solved, then bounded below by `floor`. `gradX` is grad_(x) of the present x, which
+    /// the model has already taken for its sources.
+    TransportResidual solveTransport(ScalarField& x, const std::vector<Vec3>& gradX,
+                                     std::size_t fieldIndex, const std::vector<double>& phi,
                                      const std::vector<double>& gammaFace,
                                      const std::vector<double>& Su, const std::vector<double>& Sp,
                                      const core::TimeStep& ts, double floor,
