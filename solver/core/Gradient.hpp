@@ -5,7 +5,10 @@
 
 #include "Field.hpp"
 
+#include <array>
+#include <cstring>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace freerun::core {
@@ -17,15 +20,25 @@ enum class GradientLimiter { none, barthJespersen, venkatakrishnan };
 GradientMethod gradientMethodFromString(const std::string& s);
 GradientLimiter gradientLimiterFromString(const std::string& s);
 
+/// Cell gradients of a field of T, owned and ghost cells.
+template <class T> using CellGradients = std::vector<typename GradType<T>::type>;
+
 /// Precomputed geometry of a gradient scheme (least-squares inverse matrices), built once
 /// per mesh motion: rebuilt on first use after Mesh::geometryVersion changed.
 class GradientScheme {
 public:
     GradientScheme(const Mesh& m, GradientMethod method,
                    GradientLimiter limiter = GradientLimiter::none);
-    template <class T>
-    std::vector<typename GradType<T>::type> operator()(const VolField<T>& f) const;
+    template <class T> CellGradients<T> operator()(const VolField<T>& f) const;
     const Mesh& mesh() const { return *mesh_; }
+
+    /// {a(f), b(f)}, bit for bit, for two schemes on the same mesh. Two least-squares
+    /// schemes of different methods share one pass over the faces: each face difference is
+    /// read once and enters both fits, each summed in the order it has alone. The same
+    /// scheme twice is evaluated once; Gauss with another method, in turn.
+    template <class T>
+    friend std::pair<CellGradients<T>, CellGradients<T>>
+    gradients(const GradientScheme& a, const GradientScheme& b, const VolField<T>& f);
 
 private:
     const Mesh* mesh_;
@@ -35,8 +48,54 @@ private:
     mutable Vec3 emptyNormal_ = Vec3::Zero(); ///< 2D: the direction without gradient
     mutable std::uint64_t version_ = 0;       ///< Mesh::geometryVersion built at
     void build() const;
-    template <class T>
-    void limit(const VolField<T>& f, std::vector<typename GradType<T>::type>& g) const;
+    /// The unlimited least-squares fits of N schemes on one mesh, from one pass over the
+    /// faces, into g[i] (owned cells).
+    template <class T, std::size_t N>
+    static void leastSquares(const std::array<const GradientScheme*, N>& schemes,
+                             const VolField<T>& f, const std::array<CellGradients<T>*, N>& g);
+    /// Limiting, then the halo exchange: what every gradient ends with.
+    template <class T> void finish(const VolField<T>& f, CellGradients<T>& g) const;
+    template <class T> void limit(const VolField<T>& f, CellGradients<T>& g) const;
+};
+
+template <class T>
+std::pair<CellGradients<T>, CellGradients<T>>
+gradients(const GradientScheme& a, const GradientScheme& b, const VolField<T>& f);
+
+/// A field's values (cells with ghosts, boundary faces) and its mesh's geometry at one
+/// moment: whether a gradient taken then still holds. Fields are public arrays with many
+/// writers (solvers, boundary updates, restarts, recovery from divergence), so comparing
+/// the values, one read of them, is safer than tracking every write, and costs a fraction
+/// of the gradient, which reads them and the geometry several times over.
+template <class T> class FieldSnapshot {
+public:
+    void take(const VolField<T>& f) {
+        cells_ = f.cells;
+        boundary_ = f.boundary;
+        geometry_ = f.mesh().geometryVersion;
+        taken_ = true;
+    }
+    void clear() {
+        taken_ = false;
+        cells_.clear();
+        boundary_.clear();
+    }
+    /// Collective: whether, on every rank, f has the values taken, bit for bit, and the mesh
+    /// has not moved since.
+    bool matches(const VolField<T>& f) const {
+        auto same = [](const std::vector<T>& a, const std::vector<T>& b) {
+            return a.size() == b.size() &&
+                   (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
+        };
+        const bool mine = taken_ && geometry_ == f.mesh().geometryVersion &&
+                          same(cells_, f.cells) && same(boundary_, f.boundary);
+        return !f.mesh().comm.any(!mine);
+    }
+
+private:
+    std::vector<T> cells_, boundary_;
+    std::uint64_t geometry_ = 0;
+    bool taken_ = false;
 };
 
 /// Unit normal of the mesh's empty direction (zero for 3D meshes).

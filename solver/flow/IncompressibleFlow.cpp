@@ -144,6 +144,7 @@ void IncompressibleFlow::updateBackflowValues() {
 }
 
 void IncompressibleFlow::initialise() {
+    gradPOf_.clear();
     U.updateGhosts();
     p.updateGhosts();
     if (pinCell_ >= 0) pRef_ = p.cells[pinCell_];
@@ -231,6 +232,7 @@ void IncompressibleFlow::setState(const FlowState& st) {
     phiOld_ = st.phiOld;
     phiOldOld_ = st.phiOldOld;
     gradP_ = st.gradP;
+    gradPOf_.clear(); // gradP_ is the saved one; the next gradient is taken anew
     time_ = st.time;
     steps_ = st.steps;
     lastStep_ = st.lastStep;
@@ -269,7 +271,10 @@ void IncompressibleFlow::correctPressureBoundary() {
 }
 
 std::vector<Vec3> IncompressibleFlow::pressureGradient() {
-    gradP_ = grad_(p);
+    if (!gradPOf_.matches(p)) {
+        gradP_ = grad_(p);
+        gradPOf_.take(p);
+    }
     return gradP_;
 }
 
@@ -388,9 +393,13 @@ Residuals IncompressibleFlow::outerIteration(bool transient, double alphaU, doub
     const std::vector<double> phiPrev = phi;
 
     // ---- momentum predictor
-    const auto gradU = grad_(U);
-    FvMatrix<Vec3> UEqn = fvm::div(relativeFlux(), U, s_.convection, gradConvection_(U)) -
-                          fvm::laplacian(nuFace_, U, gradU);
+    // grad U of both schemes from one pass over the faces: the plain fit for the
+    // non-orthogonal, skewness and transposed-stress terms, the 1/|d|^2-weighted one for the
+    // upwind reconstruction (not kept: it is the size of a field of matrices)
+    auto [gradU, gradUUpwind] = gradients(grad_, gradConvection_, U);
+    FvMatrix<Vec3> UEqn =
+        fvm::div(relativeFlux(), U, s_.convection, gradUUpwind) - fvm::laplacian(nuFace_, U, gradU);
+    std::vector<Eigen::Matrix3d>().swap(gradUUpwind);
     // the transposed part of the viscous stress, div(nu (grad U)^T), vanishes for
     // constant nu and solenoidal U; with an eddy viscosity it is the explicit
     // div(nu_eff dev2((grad U)^T)) (the trace part removed, as OpenFOAM's divDevReff)
