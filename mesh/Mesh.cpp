@@ -109,7 +109,12 @@ void Mesh::computeGeometry() {
         est[neighbour[f]] += Cf[f];
         ++nfc[neighbour[f]];
     }
-    neighbourShift.assign(ni, Vec3::Zero());
+    bool periodic = false;
+    for (const auto& cp : cyclics) periodic = periodic || !cp.faces.empty();
+    if (periodic)
+        neighbourShift.assign(ni, Vec3::Zero());
+    else
+        std::vector<Vec3>().swap(neighbourShift);
     for (const auto& cp : cyclics) {
         for (std::size_t k = 0; k < cp.faces.size(); ++k) {
             const Label f = cp.faces[k];
@@ -130,7 +135,7 @@ void Mesh::computeGeometry() {
     };
     for (Label f = 0; f < nf; ++f) addPyramid(owner[f], Cf[f], Sf[f]);
     for (Label f = 0; f < ni; ++f)
-        addPyramid(neighbour[f], Vec3(Cf[f] - neighbourShift[f]), Vec3(-Sf[f]));
+        addPyramid(neighbour[f], Vec3(Cf[f] - neighbourShiftOf(f)), Vec3(-Sf[f]));
     for (Label c = 0; c < nCells; ++c) {
         if (std::abs(V[c]) > 0)
             C[c] /= V[c];
@@ -144,7 +149,7 @@ void Mesh::computeGeometry() {
     weight.assign(nf, 1.0);
     delta.assign(nf, Vec3::Zero());
     for (Label f = 0; f < ni; ++f) {
-        const Vec3 cn = C[neighbour[f]] + neighbourShift[f];
+        const Vec3 cn = C[neighbour[f]] + neighbourShiftOf(f);
         const Vec3& co = C[owner[f]];
         const double dOwn = std::abs(Sf[f].dot(Cf[f] - co));
         const double dNei = std::abs(Sf[f].dot(cn - Cf[f]));

@@ -94,7 +94,10 @@ public:
     std::vector<double> V;      ///< cell volumes (owned and ghost)
     std::vector<double> weight; ///< owner interpolation weight (internal); 1 on boundary
     std::vector<Vec3> delta;    ///< owner centre to neighbour centre (internal), to Cf (boundary)
-    std::vector<Vec3> neighbourShift; ///< per internal face: add to C[neighbour] (periodic image)
+    /// Per internal face: add to C[neighbour] for its periodic image. Empty on a mesh (or
+    /// part) without periodic faces, where it would be zero on every face (24 B a face);
+    /// read it through neighbourShiftOf.
+    std::vector<Vec3> neighbourShift;
     /// Counters that caches of geometry compare with the value they were built at (mesh/
     /// Motion.hpp). geometryVersion changes whenever points move; shapeVersion only when
     /// distances within the mesh change, not under a rigid motion of the whole mesh (which
@@ -113,6 +116,9 @@ public:
     std::vector<Label> boundaryFacePatch;  ///< patch index per boundary face (f - nInternal)
 
     Label nFaces() const { return static_cast<Label>(owner.size()); }
+    Vec3 neighbourShiftOf(Label f) const {
+        return neighbourShift.empty() ? Vec3::Zero() : neighbourShift[f];
+    }
     Label nCellsWithGhosts() const { return nCells + nGhostCells; }
     /// The rank stores this face's global orientation (false on the far side of a processor
     /// face): reductions over faces count a face where this holds.

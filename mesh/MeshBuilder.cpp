@@ -32,13 +32,7 @@ std::size_t shapeVertices(CellShape s) {
     return 0;
 }
 
-std::vector<Label> sortedKey(std::span<const Label> v) {
-    std::vector<Label> k(v.begin(), v.end());
-    std::sort(k.begin(), k.end());
-    return k;
-}
-
-Vec3 polygonNormal(const std::vector<Vec3>& pts, const std::vector<Label>& f, Vec3& centre) {
+Vec3 polygonNormal(const std::vector<Vec3>& pts, std::span<const Label> f, Vec3& centre) {
     centre = Vec3::Zero();
     for (Label p : f) centre += pts[p];
     centre /= static_cast<double>(f.size());
@@ -47,7 +41,30 @@ Vec3 polygonNormal(const std::vector<Vec3>& pts, const std::vector<Label>& f, Ve
         n += (pts[f[i]] - centre).cross(pts[f[(i + 1) % f.size()]] - centre);
     return 0.5 * n;
 }
+
+std::vector<Label> sortedKey(std::span<const Label> v) {
+    std::vector<Label> k(v.begin(), v.end());
+    std::sort(k.begin(), k.end());
+    return k;
+}
+
+// Releases a vector's memory now (clear() keeps the capacity).
+template <class T> void release(std::vector<T>& v) {
+    std::vector<T>().swap(v);
+}
 } // namespace
+
+void MeshBuilder::addCellFace(Label cell, std::span<const Label> f, const Vec3& cellAverage,
+                              bool orientFromGeometry) {
+    Vec3 fc;
+    const Vec3 nrm = polygonNormal(points_, f, fc);
+    const auto at = static_cast<std::ptrdiff_t>(entryVerts_.size());
+    entryVerts_.insert(entryVerts_.end(), f.begin(), f.end());
+    if (orientFromGeometry && nrm.dot(fc - cellAverage) < 0)
+        std::reverse(entryVerts_.begin() + at, entryVerts_.end());
+    entryStart_.push_back(entryVerts_.size());
+    faceCell_.push_back(cell);
+}
 
 Label MeshBuilder::addPolyhedron(const std::vector<std::vector<Label>>& faces,
                                  bool orientFromGeometry) {
@@ -60,13 +77,7 @@ Label MeshBuilder::addPolyhedron(const std::vector<std::vector<Label>>& faces,
             ++n;
         }
     cc /= static_cast<double>(n);
-    for (auto f : faces) {
-        Vec3 fc;
-        const Vec3 nrm = polygonNormal(points_, f, fc);
-        if (orientFromGeometry && nrm.dot(fc - cc) < 0) std::reverse(f.begin(), f.end());
-        cellFaceVerts_.push_back(std::move(f));
-        faceCell_.push_back(cell);
-    }
+    for (const auto& f : faces) addCellFace(cell, f, cc, orientFromGeometry);
     return cell;
 }
 
@@ -77,14 +88,22 @@ Label MeshBuilder::addCell(CellShape shape, std::span<const Label> v) {
                         : shape == CellShape::prism    ? prismFaces
                         : shape == CellShape::pyramid  ? pyramidFaces
                                                        : tetFaces;
-    std::vector<std::vector<Label>> faces;
-    faces.reserve(table.size());
+    // the vertex average over the faces' vertex lists, as addPolyhedron takes it
+    const Label cell = nCells_++;
+    Vec3 cc = Vec3::Zero();
+    std::size_t n = 0;
+    for (const auto& lf : table)
+        for (int i : lf) {
+            cc += points_.at(static_cast<std::size_t>(v[static_cast<std::size_t>(i)]));
+            ++n;
+        }
+    cc /= static_cast<double>(n);
+    std::array<Label, 4> face{};
     for (const auto& lf : table) {
-        std::vector<Label> f;
-        for (int i : lf) f.push_back(v[static_cast<std::size_t>(i)]);
-        faces.push_back(std::move(f));
+        for (std::size_t i = 0; i < lf.size(); ++i) face[i] = v[static_cast<std::size_t>(lf[i])];
+        addCellFace(cell, std::span<const Label>(face.data(), lf.size()), cc, true);
     }
-    return addPolyhedron(faces);
+    return cell;
 }
 
 int MeshBuilder::declaredPatch(const std::string& name) const {
@@ -123,42 +142,65 @@ void MeshBuilder::addZone(const std::string& name, std::vector<Label> cells) {
 }
 
 Mesh MeshBuilder::build() {
-    const std::size_t nEntries = cellFaceVerts_.size();
-    std::vector<std::vector<Label>> keys(nEntries);
-    for (std::size_t i = 0; i < nEntries; ++i) keys[i] = sortedKey(cellFaceVerts_[i]);
+    entryVerts_.shrink_to_fit(); // before the arrays below, so the slack is not held with them
+    entryStart_.shrink_to_fit();
+    faceCell_.shrink_to_fit();
+    const std::size_t nEntries = faceCell_.size();
+    // each entry's vertices sorted: the key that finds the two cells of a face
+    std::vector<Label> keyVerts(entryVerts_);
+    for (std::size_t e = 0; e < nEntries; ++e)
+        std::sort(keyVerts.begin() + static_cast<std::ptrdiff_t>(entryStart_[e]),
+                  keyVerts.begin() + static_cast<std::ptrdiff_t>(entryStart_[e + 1]));
+    auto key = [&](std::size_t e) {
+        return std::span<const Label>(keyVerts.data() + entryStart_[e],
+                                      entryStart_[e + 1] - entryStart_[e]);
+    };
+    auto sameKey = [&](std::size_t a, std::size_t b) {
+        const auto ka = key(a), kb = key(b);
+        return std::equal(ka.begin(), ka.end(), kb.begin(), kb.end());
+    };
     std::vector<std::size_t> order(nEntries);
     std::iota(order.begin(), order.end(), 0);
     std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-        return keys[a] != keys[b] ? keys[a] < keys[b] : a < b;
+        const auto ka = key(a), kb = key(b);
+        if (std::equal(ka.begin(), ka.end(), kb.begin(), kb.end())) return a < b;
+        return std::lexicographical_compare(ka.begin(), ka.end(), kb.begin(), kb.end());
     });
 
     struct IFace {
+        std::size_t entry;      // vertices of the owner side
+        std::size_t shadow = 0; // of the partner side of a periodic face
         Label own, nei;
-        std::size_t entry; // vertices of the owner side
-        int cyc = -1;      // cyclic pair index
-        std::size_t shadow = 0;
+        int cyc = -1; // cyclic pair index
         bool ownerOnA = true;
     };
     std::vector<IFace> internal;
+    {
+        std::size_t pairs = 0;
+        for (std::size_t i = 0; i + 1 < nEntries; ++i)
+            if (sameKey(order[i], order[i + 1])) ++pairs;
+        internal.reserve(pairs);
+    }
     std::vector<std::vector<std::size_t>> boundaryOf(patchDecl_.size());
 
     for (std::size_t i = 0; i < nEntries;) {
         std::size_t j = i + 1;
-        while (j < nEntries && keys[order[j]] == keys[order[i]]) ++j;
+        while (j < nEntries && sameKey(order[j], order[i])) ++j;
         if (j - i > 2) throw MeshError("mesh builder: a face is shared by more than two cells");
         if (j - i == 2) {
             std::size_t ea = order[i], eb = order[i + 1];
             if (faceCell_[ea] > faceCell_[eb]) std::swap(ea, eb);
             if (faceCell_[ea] == faceCell_[eb])
                 throw MeshError("mesh builder: a cell has the same face twice");
-            internal.push_back({faceCell_[ea], faceCell_[eb], ea});
+            internal.push_back({ea, 0, faceCell_[ea], faceCell_[eb]});
         } else {
             const std::size_t e = order[i];
-            auto it = boundaryTag_.find(keys[e]);
+            const auto k = key(e);
+            auto it = boundaryTag_.find(std::vector<Label>(k.begin(), k.end()));
             int p = it != boundaryTag_.end() ? it->second : defaultPatch_;
             if (p < 0) {
                 std::string v;
-                for (Label q : cellFaceVerts_[e]) v += " " + std::to_string(q);
+                for (Label q : entry(e)) v += " " + std::to_string(q);
                 throw MeshError("mesh builder: boundary face with vertices" + v +
                                 " belongs to no patch");
             }
@@ -166,6 +208,9 @@ Mesh MeshBuilder::build() {
         }
         i = j;
     }
+    release(order);
+    release(keyVerts);
+    boundaryTag_.clear();
 
     Mesh m;
     m.dimension = dimension_;
@@ -173,8 +218,8 @@ Mesh MeshBuilder::build() {
     std::vector<bool> merged(patchDecl_.size(), false);
     auto centreOf = [&](std::size_t e) {
         Vec3 c = Vec3::Zero();
-        for (Label p : cellFaceVerts_[e]) c += points_[p];
-        return Vec3(c / static_cast<double>(cellFaceVerts_[e].size()));
+        for (Label p : entry(e)) c += points_[p];
+        return Vec3(c / static_cast<double>(entry(e).size()));
     };
     double diag = 0;
     if (!points_.empty()) {
@@ -221,7 +266,7 @@ Mesh MeshBuilder::build() {
                                 "' at the given separation");
             used[found] = true;
             const std::size_t eb = fb[found];
-            IFace f{faceCell_[e], faceCell_[eb], e, static_cast<int>(c), eb, true};
+            IFace f{e, eb, faceCell_[e], faceCell_[eb], static_cast<int>(c), true};
             if (f.own > f.nei) {
                 std::swap(f.own, f.nei);
                 std::swap(f.entry, f.shadow);
@@ -244,31 +289,47 @@ Mesh MeshBuilder::build() {
 
     m.points = std::move(points_);
     m.nCells = nCells_;
-    auto pushFace = [&](const std::vector<Label>& v, Label own) {
+    // exact sizes: the mesh keeps these arrays for the whole run
+    std::size_t nFaces = internal.size(), nFacePoints = 0;
+    for (const auto& f : internal) nFacePoints += entry(f.entry).size();
+    for (const auto& faces : boundaryOf) {
+        nFaces += faces.size();
+        for (std::size_t e : faces) nFacePoints += entry(e).size();
+    }
+    m.facePoints.reserve(nFacePoints);
+    m.faceOffsets.reserve(nFaces + 1);
+    m.owner.reserve(nFaces);
+    m.neighbour.reserve(internal.size());
+    auto pushFace = [&](std::span<const Label> v, Label own) {
         m.facePoints.insert(m.facePoints.end(), v.begin(), v.end());
         m.faceOffsets.push_back(static_cast<Label>(m.facePoints.size()));
         m.owner.push_back(own);
     };
     for (const auto& f : internal) {
         const Label id = static_cast<Label>(m.owner.size());
-        pushFace(cellFaceVerts_[f.entry], f.own);
+        pushFace(entry(f.entry), f.own);
         m.neighbour.push_back(f.nei);
         if (f.cyc >= 0) {
             auto& cp = m.cyclics[static_cast<std::size_t>(f.cyc)];
             cp.faces.push_back(id);
             cp.ownerOnA.push_back(f.ownerOnA ? 1 : 0);
-            const auto& sv = cellFaceVerts_[f.shadow];
+            const auto sv = entry(f.shadow);
             cp.shadowPoints.insert(cp.shadowPoints.end(), sv.begin(), sv.end());
             cp.shadowOffsets.push_back(static_cast<Label>(cp.shadowPoints.size()));
         }
     }
+    release(internal);
     for (std::size_t p = 0; p < patchDecl_.size(); ++p) {
         Patch patch{patchDecl_[p].first, patchDecl_[p].second, m.nFaces(), 0};
         if (merged[p]) patch.type = PatchType::cyclic;
-        for (std::size_t e : boundaryOf[p]) pushFace(cellFaceVerts_[e], faceCell_[e]);
+        for (std::size_t e : boundaryOf[p]) pushFace(entry(e), faceCell_[e]);
         patch.size = m.nFaces() - patch.start;
         m.patches.push_back(patch);
     }
+    release(boundaryOf);
+    release(entryVerts_);
+    release(entryStart_);
+    release(faceCell_);
     m.zones = std::move(zones_);
     m.checkTopology();
     m.computeGeometry();

@@ -40,13 +40,19 @@ public:
     void setDimension(int d) { dimension_ = d; }
 
     /// Matches faces, orders them, computes geometry. Throws MeshError on open cells,
-    /// faces shared by more than two cells, or unmatched periodic faces.
+    /// faces shared by more than two cells, or unmatched periodic faces. Consumes the
+    /// builder: its arrays are released as soon as the mesh no longer needs them, so the
+    /// peak memory of a build is not the builder's and the mesh's together.
     Mesh build();
 
 private:
     std::vector<Vec3> points_;
-    std::vector<std::vector<Label>> cellFaceVerts_; // every face of every cell, outward
-    std::vector<Label> faceCell_;                   // cell of each entry above
+    // Every face of every cell, outward, as one CSR list (entry e has the vertices
+    // entryVerts_[entryStart_[e] .. entryStart_[e+1])): one allocation instead of one per
+    // face, which for hexahedra cost more than the vertices themselves.
+    std::vector<Label> entryVerts_;
+    std::vector<std::size_t> entryStart_{0};
+    std::vector<Label> faceCell_; // cell of each entry
     Label nCells_ = 0;
     std::vector<std::pair<std::string, PatchType>> patchDecl_;
     std::map<std::vector<Label>, int> boundaryTag_; // sorted vertices -> patch index
@@ -59,6 +65,11 @@ private:
     std::vector<CellZone> zones_;
     int dimension_ = 3;
     int declaredPatch(const std::string& name) const;
+    void addCellFace(Label cell, std::span<const Label> face, const Vec3& cellAverage,
+                     bool orientFromGeometry);
+    std::span<const Label> entry(std::size_t e) const {
+        return {entryVerts_.data() + entryStart_[e], entryStart_[e + 1] - entryStart_[e]};
+    }
 };
 
 } // namespace freerun::mesh

@@ -221,7 +221,7 @@ void GradientScheme::limit(const VolField<T>& fld,
         const auto& gc = g[c];
         forEachCellFace(m, c, [&](Label f, bool owned) {
             const Vec3 r =
-                owned ? Vec3(m.Cf[f] - m.C[c]) : Vec3(m.Cf[f] - m.neighbourShift[f] - m.C[c]);
+                owned ? Vec3(m.Cf[f] - m.C[c]) : Vec3(m.Cf[f] - m.neighbourShiftOf(f) - m.C[c]);
             const T dv = dotGrad(r, gc);
             for (int k = 0; k < nc; ++k) {
                 const double d2 = Components<T>::get(dv, k);

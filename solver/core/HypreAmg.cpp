@@ -5,6 +5,7 @@
 #include <HYPRE_parcsr_ls.h>
 #include <mpi.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 
@@ -75,40 +76,54 @@ RowNumbering numberRows(const Mesh& m) {
     return rn;
 }
 
+// The rows go to hypre in blocks, each the diagonal first and then the cell's internal
+// faces in increasing face id (Mesh::cellFaces). With the row sizes split into the
+// diagonal block (owned columns) and the off-rank part, hypre writes the rows straight
+// into its CSR arrays instead of into per-row buffers it copies at assembly: the pressure
+// matrix is held once, not three times, at the peak of a solve.
 void assemble(const LduMatrix& L, HypreSystem& sys, const std::vector<double>& rhs,
               const RowNumbering& rn) {
     const Mesh& m = L.mesh();
     const MPI_Comm comm = m.comm.comm();
-    const Label n = m.nCells;
-    std::vector<HYPRE_Int> rowSize(static_cast<std::size_t>(n), 1);
-    for (Label f = 0; f < m.nInternalFaces(); ++f) {
-        ++rowSize[m.owner[f]];
-        if (m.neighbour[f] < n) ++rowSize[m.neighbour[f]];
+    const Label n = m.nCells, ni = m.nInternalFaces();
+    std::vector<HYPRE_Int> diagSize(static_cast<std::size_t>(n), 1),
+        offdSize(static_cast<std::size_t>(n), 0);
+    for (Label f = 0; f < ni; ++f) {
+        const Label nb = m.neighbour[f];
+        if (nb < n) {
+            ++diagSize[m.owner[f]];
+            ++diagSize[nb];
+        } else {
+            ++offdSize[m.owner[f]];
+        }
     }
-    std::vector<HYPRE_Int> start(static_cast<std::size_t>(n) + 1, 0);
-    for (Label r = 0; r < n; ++r) start[r + 1] = start[r] + rowSize[r];
-    std::vector<HYPRE_BigInt> cols(static_cast<std::size_t>(start[n]));
-    std::vector<double> vals(cols.size());
-    std::vector<HYPRE_Int> fill(start.begin(), start.end() - 1);
-    for (Label r = 0; r < n; ++r) {
-        cols[fill[r]] = rn.cols[r];
-        vals[fill[r]++] = L.diag[r];
-    }
-    for (Label f = 0; f < m.nInternalFaces(); ++f) {
-        const Label o = m.owner[f], nb = m.neighbour[f];
-        cols[fill[o]] = rn.cols[nb];
-        vals[fill[o]++] = L.upper[f];
-        if (nb >= n) continue;
-        cols[fill[nb]] = rn.cols[o];
-        vals[fill[nb]++] = L.lower[f];
-    }
-
     HYPRE_IJMatrixCreate(comm, rn.first, rn.last, rn.first, rn.last, &sys.A);
     HYPRE_IJMatrixSetObjectType(sys.A, HYPRE_PARCSR);
-    HYPRE_IJMatrixSetRowSizes(sys.A, rowSize.data());
+    HYPRE_IJMatrixSetDiagOffdSizes(sys.A, diagSize.data(), offdSize.data());
     HYPRE_IJMatrixInitialize(sys.A);
-    HYPRE_IJMatrixSetValues(sys.A, static_cast<HYPRE_Int>(n), rowSize.data(), rn.rows.data(),
-                            cols.data(), vals.data());
+    constexpr Label block = 4096;
+    std::vector<HYPRE_Int> rowSize;
+    std::vector<HYPRE_BigInt> cols;
+    std::vector<double> vals;
+    for (Label r0 = 0; r0 < n; r0 += block) {
+        const Label r1 = std::min(n, r0 + block);
+        rowSize.clear();
+        cols.clear();
+        vals.clear();
+        for (Label r = r0; r < r1; ++r) {
+            rowSize.push_back(diagSize[r] + offdSize[r]);
+            cols.push_back(rn.cols[r]);
+            vals.push_back(L.diag[r]);
+            for (const Label f : m.cellFaceRange(r)) {
+                if (f >= ni) break; // a cell's internal faces come before its boundary faces
+                const bool owned = m.owner[f] == r;
+                cols.push_back(rn.cols[owned ? m.neighbour[f] : m.owner[f]]);
+                vals.push_back(owned ? L.upper[f] : L.lower[f]);
+            }
+        }
+        HYPRE_IJMatrixSetValues(sys.A, static_cast<HYPRE_Int>(r1 - r0), rowSize.data(),
+                                rn.rows.data() + r0, cols.data(), vals.data());
+    }
     HYPRE_IJMatrixAssemble(sys.A);
 
     const std::vector<double> zero(static_cast<std::size_t>(n), 0.0);

@@ -201,7 +201,7 @@ FvMatrix<T> div(const std::vector<double>& phi, const VolField<T>& x, Convection
             xHo = xLin;
         } else if (scheme == ConvectionScheme::linearUpwind) {
             const Vec3 r =
-                fromOwner ? Vec3(m.Cf[f] - m.C[o]) : Vec3(m.Cf[f] - m.neighbourShift[f] - m.C[n]);
+                fromOwner ? Vec3(m.Cf[f] - m.C[o]) : Vec3(m.Cf[f] - m.neighbourShiftOf(f) - m.C[n]);
             xHo = xu + dotGrad(r, grad[fromOwner ? o : n]);
         } else {
             const T dx = fromOwner ? T(xn - xo) : T(xo - xn);

@@ -25,9 +25,9 @@ struct PointLocator::Tree {
     std::unique_ptr<KdTree> index;
 };
 
-PointLocator::PointLocator(const Mesh& m) : mesh_(&m) {
-    build();
-}
+// The tree is built on the first search: a run that samples nothing (no lines, probes or
+// disks) does not hold a copy of every cell centre.
+PointLocator::PointLocator(const Mesh& m) : mesh_(&m) {}
 
 void PointLocator::build() const {
     const Mesh& m = *mesh_;
@@ -56,7 +56,7 @@ Label PointLocator::nearest(const Vec3& x) const {
 }
 
 PointLocator::Hit PointLocator::find(const Vec3& x) const {
-    if (mesh_->geometryVersion != version_) build(); // the mesh moved
+    if (!tree_ || mesh_->geometryVersion != version_) build(); // first search, or the mesh moved
     const auto& cloud = tree_->cloud;
     constexpr std::size_t kMax = 8;
     const std::size_t k = std::min(kMax, cloud.pts.size());

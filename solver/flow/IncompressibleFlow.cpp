@@ -387,13 +387,16 @@ Residuals IncompressibleFlow::outerIteration(bool transient, double alphaU, doub
     const std::vector<double> phiPrev = phi;
 
     // ---- momentum predictor
-    const auto gradU = grad_(U);
+    auto gradU = grad_(U);
     FvMatrix<Vec3> UEqn = fvm::div(relativeFlux(), U, s_.convection, gradConvection_(U)) -
                           fvm::laplacian(nuFace_, U, gradU);
     // the transposed part of the viscous stress, div(nu (grad U)^T), vanishes for
     // constant nu and solenoidal U; with an eddy viscosity it is the explicit
     // div(nu_eff dev2((grad U)^T)) (the trace part removed, as OpenFOAM's divDevReff)
     if (eddyViscosity_) UEqn.source = addTransposedStress(UEqn.source, gradU);
+    // only the skewness correction of the relaxation term reads it again: else its 72 B a
+    // cell are not held through the pressure solve, where the run's memory peaks
+    if (!skewed_ || alphaU >= 1.0) decltype(gradU)().swap(gradU);
     const bool bdf2 = transient && ts_.secondOrder();
     if (transient) UEqn += fvm::ddt(U, Uold_, UoldOld_, ts_);
     if (!momentumSource.empty()) UEqn.addVolumeSource(momentumSource);
@@ -447,8 +450,10 @@ Residuals IncompressibleFlow::outerIteration(bool transient, double alphaU, doub
         HbyA.patches = U.patches;
         for (auto& pf : HbyA.patches)
             if (pf.kind == BcKind::inletOutlet) pf.kind = BcKind::zeroGradient;
-        const std::vector<Vec3> H = UEqn.H(U.cells);
-        parallelFor(nc, [&](Label c) { HbyA.cells[c] = H[c] / A[c]; });
+        {
+            const std::vector<Vec3> H = UEqn.H(U.cells);
+            parallelFor(nc, [&](Label c) { HbyA.cells[c] = H[c] / A[c]; });
+        }
         if (simplec) {
             const auto H1 = UEqn.A.sumOffDiag();
             rAtU.resize(static_cast<std::size_t>(nt));
@@ -523,7 +528,7 @@ Residuals IncompressibleFlow::outerIteration(bool transient, double alphaU, doub
             const std::vector<Vec3>& gp = (s_.nonOrthCorrectors > 0) ? gradP : noGrad;
             FvMatrix<double> pEqn = fvm::laplacian(rAf, p, gp);
             // laplacian(rA, p) = div(phiHbyA); negated so the matrix is positive definite
-            LduMatrix Ap = pEqn.A;
+            LduMatrix Ap = std::move(pEqn.A);
             std::vector<double> b(static_cast<std::size_t>(nc));
             parallelFor(nc, [&](Label c) {
                 Ap.diag[c] = -(Ap.diag[c] + pEqn.bDiag[c]);

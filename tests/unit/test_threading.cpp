@@ -281,7 +281,7 @@ FvMatrix<double> divReference(const std::vector<double>& phi, const ScalarField&
         M.A.lower[f] += -std::max(F, 0.0);
         const bool own = F >= 0;
         const Label u = own ? o : n;
-        const Vec3 r = m.Cf[f] - (own ? Vec3::Zero() : m.neighbourShift[f]) - m.C[u];
+        const Vec3 r = m.Cf[f] - (own ? Vec3::Zero() : m.neighbourShiftOf(f)) - m.C[u];
         const double corr = F * r.dot(grad[u]);
         M.source[o] -= corr;
         M.source[n] += corr;
