@@ -233,6 +233,9 @@ Mesh distribute(Mesh whole, const Communicator& comm) {
         }
     }
     if (const auto first = comm.firstError(error); first.rank >= 0) throw MeshError(first.message);
+    // the parts are cut from the topology alone: without its geometry the whole mesh is a
+    // quarter of its size while every rank holds it next to its part
+    whole.releaseGeometry();
     part.resize(static_cast<std::size_t>(whole.nCells));
     MPI_Bcast(part.data(), whole.nCells, MPI_INT, 0, comm.comm());
     return extractPart(whole, part, comm);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <type_traits>
 
 namespace freerun::mesh {
 
@@ -205,6 +206,16 @@ void Mesh::setSerialIdentity() {
     nGlobalCells = nCells;
     nGlobalFaces = nFaces();
     nGlobalInternalFaces = nInternalFaces();
+}
+
+void Mesh::releaseGeometry() {
+    auto release = [](auto& v) { std::decay_t<decltype(v)>().swap(v); };
+    for (auto* v : {&Cf, &Sf, &C, &delta, &neighbourShift}) release(*v);
+    for (auto* v : {&magSf, &V, &weight}) release(*v);
+    for (auto* v : {&cellFaceOffsets, &cellFaces, &boundaryFacePatch}) release(*v);
+    for (auto* v : {&globalCell, &globalFace}) release(*v);
+    release(cellFaceSign);
+    release(faceFlipped);
 }
 
 void Mesh::checkTopology() const {

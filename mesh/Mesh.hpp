@@ -148,6 +148,10 @@ public:
     double totalVolume() const;
     /// Marks a one-rank mesh as the whole mesh: global ids are the local ones.
     void setSerialIdentity();
+    /// Frees the geometry, the cell-to-face addressing and the global numbering, keeping the
+    /// topology (points, faces, owner, neighbour, patches, zones, cyclics): what a whole mesh
+    /// needs while the parts are cut from it, at a quarter of its memory.
+    void releaseGeometry();
 };
 
 } // namespace freerun::mesh

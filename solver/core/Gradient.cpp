@@ -102,7 +102,10 @@ void GradientScheme::build() const {
     }
     lsInverse_.resize(G.size());
     const Eigen::Matrix3d nn = emptyNormal_ * emptyNormal_.transpose();
-    for (std::size_t c = 0; c < G.size(); ++c) lsInverse_[c] = (G[c] + nn).inverse();
+    for (std::size_t c = 0; c < G.size(); ++c) {
+        const Eigen::Matrix3d inv = (G[c] + nn).inverse();
+        lsInverse_[c] = {inv(0, 0), inv(0, 1), inv(0, 2), inv(1, 1), inv(1, 2), inv(2, 2)};
+    }
 }
 
 namespace {
@@ -179,7 +182,10 @@ std::vector<typename GradType<T>::type> GradientScheme::operator()(const VolFiel
                                  T(fld.bface(f) - x[c]));
                 }
             });
-            G gc = (lsInverse_[c] * acc).eval();
+            const auto& s = lsInverse_[c];
+            Eigen::Matrix3d inv;
+            inv << s[0], s[1], s[2], s[1], s[3], s[4], s[2], s[4], s[5];
+            G gc = (inv * acc).eval();
             if (project2D) project(gc, emptyNormal_);
             g[c] = gc;
         }

@@ -5,6 +5,7 @@
 
 #include "Field.hpp"
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -31,7 +32,10 @@ private:
     const Mesh* mesh_;
     GradientMethod method_;
     GradientLimiter limiter_;
-    mutable std::vector<Eigen::Matrix3d> lsInverse_;
+    /// Least squares: each cell's inverse normal matrix, which is symmetric to the bit (the
+    /// matrix is a sum of d d^T, and Eigen's cofactors of a symmetric 3x3 pair up exactly),
+    /// so its upper triangle xx, xy, xz, yy, yz, zz is kept: 48 B a cell instead of 72.
+    mutable std::vector<std::array<double, 6>> lsInverse_;
     mutable Vec3 emptyNormal_ = Vec3::Zero(); ///< 2D: the direction without gradient
     mutable std::uint64_t version_ = 0;       ///< Mesh::geometryVersion built at
     void build() const;

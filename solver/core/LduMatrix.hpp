@@ -62,6 +62,14 @@ public:
     /// H(x) = source - sum a_N x_N - (bDiag - avg(bDiag)) x : everything but the central
     /// coefficient, per unit cell (not divided by V).
     std::vector<T> H(const std::vector<T>& x) const;
+
+    /// Frees the coefficients of an equation that is done with, so they are not held
+    /// through the solves that follow; the matrix is empty afterwards.
+    void release() {
+        for (auto* v : {&A.diag, &A.upper, &A.lower}) std::vector<double>().swap(*v);
+        std::vector<T>().swap(bDiag);
+        std::vector<T>().swap(source);
+    }
 };
 
 } // namespace freerun::core

@@ -18,11 +18,14 @@ namespace freerun::core {
 enum class ConvectionScheme { upwind, linear, linearUpwind, limitedLinear, vanLeer };
 ConvectionScheme convectionSchemeFromString(const std::string& s);
 
+// `a` is returned by name, so it is moved out; `return a += b` would copy the whole matrix
 template <class T> FvMatrix<T> operator+(FvMatrix<T> a, const FvMatrix<T>& b) {
-    return a += b;
+    a += b;
+    return a;
 }
 template <class T> FvMatrix<T> operator-(FvMatrix<T> a, const FvMatrix<T>& b) {
-    return a -= b;
+    a -= b;
+    return a;
 }
 
 namespace fvc {

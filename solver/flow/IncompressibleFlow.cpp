@@ -383,13 +383,19 @@ Residuals IncompressibleFlow::outerIteration(bool transient, double alphaU, doub
     // owned cells (rows, cell loops) and owned + ghost (cell arrays that faces read)
     const Label nc = m.nCells, nt = m.nCellsWithGhosts(), nf = m.nFaces(), ni = m.nInternalFaces();
     Residuals res;
-    const std::vector<Vec3> Uprev = U.cells;
-    const std::vector<double> phiPrev = phi;
+    // the previous iterate, for the relaxation term of the face flux
+    std::vector<Vec3> Uprev;
+    std::vector<double> phiPrev;
+    if (alphaU < 1.0) {
+        Uprev = U.cells;
+        phiPrev = phi;
+    }
 
     // ---- momentum predictor
     auto gradU = grad_(U);
-    FvMatrix<Vec3> UEqn = fvm::div(relativeFlux(), U, s_.convection, gradConvection_(U)) -
-                          fvm::laplacian(nuFace_, U, gradU);
+    // two statements, so the convection gradient is freed before the diffusion matrix is built
+    FvMatrix<Vec3> UEqn = fvm::div(relativeFlux(), U, s_.convection, gradConvection_(U));
+    UEqn -= fvm::laplacian(nuFace_, U, gradU);
     // the transposed part of the viscous stress, div(nu (grad U)^T), vanishes for
     // constant nu and solenoidal U; with an eddy viscosity it is the explicit
     // div(nu_eff dev2((grad U)^T)) (the trace part removed, as OpenFOAM's divDevReff)
@@ -460,6 +466,10 @@ Residuals IncompressibleFlow::outerIteration(bool transient, double alphaU, doub
             parallelFor(nc, [&](Label c) { rAtU[c] = m.V[c] / (A[c] + H1[c]); });
             m.halo.exchange(rAtU);
         }
+        // the last corrector is done with the momentum equation: it is not held through
+        // the pressure solve, where the memory of an outer iteration peaks
+        const bool lastCorrector = corr + 1 == nCorr;
+        if (lastCorrector) UEqn.release();
         if (emptyDir_.squaredNorm() > 0)
             for (auto& h : HbyA.cells) h -= emptyDir_ * emptyDir_.dot(h);
         HbyA.updateGhosts();
@@ -489,6 +499,11 @@ Residuals IncompressibleFlow::outerIteration(bool transient, double alphaU, doub
                 phiHbyA[f] += (1 - alphaU) * (phiPrev[f] - interpolatedFlux(Uprev, f) -
                                               (skewed_ ? skewCorrection(m, gradU, f) : 0.0));
             });
+            if (lastCorrector) {
+                decltype(Uprev)().swap(Uprev);
+                decltype(phiPrev)().swap(phiPrev);
+                decltype(gradU)().swap(gradU);
+            }
         }
         if (transient) {
             // the old face fluxes' departure d = phi - (U_f.S + skewness correction) from the

@@ -11,6 +11,8 @@
 #include <cstdio>
 #include <cstring>
 #include <functional>
+#include <map>
+#include <memory>
 #include <sstream>
 #include <unistd.h>
 
@@ -265,6 +267,11 @@ RowMap makeRowMap(std::vector<RowEntry> e, hsize_t fileRows) {
         r.local.push_back(e[k].local);
         r.negate.push_back(e[k].negate);
     }
+    if (r.whole) { // the lists are not read then; a plan per dataset is held while writing
+        std::vector<hsize_t>().swap(r.file);
+        std::vector<Label>().swap(r.local);
+        std::vector<std::uint8_t>().swap(r.negate);
+    }
     return r;
 }
 
@@ -426,7 +433,7 @@ std::string header(const CheckpointData& d) {
 struct Plan {
     const std::string* name;
     const CheckpointArray* array;
-    RowMap rows;
+    std::shared_ptr<const RowMap> rows; ///< shared by the datasets of one index
 };
 
 /// Checks each array's rows against `m` (null: arrays hold global rows) and plans which
@@ -472,22 +479,32 @@ std::vector<Plan> planWrite(const Path& path, const CheckpointData& d, const mes
                           MPI_MAX, comm.comm());
     }
     std::vector<Plan> plans;
+    // the rows a rank writes of a mesh dataset depend on its index and file size alone (faces
+    // and signed faces alike): one map each, not one per dataset
+    std::map<std::pair<CheckpointIndex, hsize_t>, std::shared_ptr<const RowMap>> written;
     error = attempt(path, [&] {
         std::size_t k = 0;
         for (const auto& [name, a] : d.arrays) {
             Plan p{&name, &a, {}};
             const bool any = nonEmpty[k++] != 0;
             if (!m) {
-                p.rows = identityRows(a.rows());
+                p.rows = std::make_shared<const RowMap>(identityRows(a.rows()));
             } else if (a.index == CheckpointIndex::global) {
-                p.rows = localRows(a.index, *m, a.rows(), a.rows(), false);
+                p.rows = std::make_shared<const RowMap>(
+                    localRows(a.index, *m, a.rows(), a.rows(), false));
             } else {
                 const auto fileRows = static_cast<hsize_t>(any ? globalRows(a.index, *m) : 0);
                 if (any && a.values.empty() && localRows(a.index, *m) > 0)
                     fail(path, "dataset '" + name + "' is empty on rank " +
                                    std::to_string(comm.rank()) + " but not on all ranks");
-                p.rows =
-                    any ? localRows(a.index, *m, a.rows(), fileRows, false) : makeRowMap({}, 0);
+                const CheckpointIndex index =
+                    a.index == CheckpointIndex::signedFace ? CheckpointIndex::face : a.index;
+                auto& rows = written[{any ? index : CheckpointIndex::global, fileRows}];
+                if (!rows)
+                    rows = std::make_shared<const RowMap>(
+                        any ? localRows(a.index, *m, a.rows(), fileRows, false)
+                            : makeRowMap({}, 0));
+                p.rows = rows;
             }
             plans.push_back(std::move(p));
         }
@@ -499,25 +516,25 @@ std::vector<Plan> planWrite(const Path& path, const CheckpointData& d, const mes
 void writeDataset(hid_t group, const Plan& p, hid_t transfer, const Path& tmp) {
     const CheckpointArray& a = *p.array;
     const int rank = a.columns == 1 ? 1 : 2;
-    const std::array<hsize_t, 2> dims{p.rows.fileRows, hsize_t(a.columns)};
+    const std::array<hsize_t, 2> dims{p.rows->fileRows, hsize_t(a.columns)};
     Handle space(H5Screate_simple(rank, dims.data(), nullptr), H5Sclose);
     Handle ds(H5Dcreate2(group, p.name->c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT,
                          H5P_DEFAULT),
               H5Dclose);
     if (!ds.ok()) fail(tmp, "cannot create dataset '" + *p.name + "'");
     writeAttr(ds, kIndexAttribute, std::string(toString(a.index)), tmp);
-    if (p.rows.fileRows == 0) return;
+    if (p.rows->fileRows == 0) return;
     herr_t rc;
-    if (p.rows.whole) {
+    if (p.rows->whole) {
         rc = H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, transfer, a.values.data());
     } else {
-        const std::size_t cols = std::size_t(a.columns), n = p.rows.file.size() * cols;
+        const std::size_t cols = std::size_t(a.columns), n = p.rows->file.size() * cols;
         std::vector<double> buffer(n);
-        for (std::size_t k = 0; k < p.rows.file.size(); ++k)
-            std::copy_n(a.values.data() + std::size_t(p.rows.local[k]) * cols, cols,
+        for (std::size_t k = 0; k < p.rows->file.size(); ++k)
+            std::copy_n(a.values.data() + std::size_t(p.rows->local[k]) * cols, cols,
                         buffer.data() + k * cols);
         Handle memory(memorySpace(n), H5Sclose);
-        if (selectRows(space, p.rows, rank, a.columns) < 0)
+        if (selectRows(space, *p.rows, rank, a.columns) < 0)
             fail(tmp, "cannot select the rows of dataset '" + *p.name + "'");
         rc = H5Dwrite(ds, H5T_NATIVE_DOUBLE, memory, space, transfer,
                       buffer.empty() ? nullptr : buffer.data());

@@ -42,11 +42,12 @@ const std::map<std::string, CheckpointIndex>& layout() {
     return l;
 }
 
-io::CheckpointArray scalars(const std::string& name, const std::vector<double>& v) {
-    return {1, v, layout().at(name)};
+// By value: a state moved in is not held twice while the checkpoint is written.
+io::CheckpointArray scalars(const std::string& name, std::vector<double> v) {
+    return {1, std::move(v), layout().at(name)};
 }
 
-io::CheckpointArray vectors(const std::string& name, const std::vector<Vec3>& v) {
+io::CheckpointArray vectors(const std::string& name, std::vector<Vec3> v) {
     io::CheckpointArray a{3, {}, layout().at(name)};
     a.values.reserve(3 * v.size());
     for (const Vec3& x : v) a.values.insert(a.values.end(), {x.x(), x.y(), x.z()});
@@ -100,7 +101,7 @@ makeCheckpoint(const flow::IncompressibleFlow& fl, turbulence::TurbulenceModel* 
     d.localMesh = c.mesh.get();
     d.transient = c.transient;
     d.algorithm = algorithmName(c.flow.algorithm);
-    const flow::FlowState st = fl.state();
+    flow::FlowState st = fl.state(); // its arrays are moved into the checkpoint
     d.time = st.time;
     d.step = st.steps;
     d.iteration = loop.iteration;
@@ -108,18 +109,20 @@ makeCheckpoint(const flow::IncompressibleFlow& fl, turbulence::TurbulenceModel* 
     d.nextWriteTime = loop.nextWriteTime;
     d.firstResidual = loop.firstResidual;
     d.kineticEnergyInitial = loop.kineticEnergyInitial;
-    d.arrays["U_cells"] = vectors("U_cells", st.U);
-    d.arrays["U_boundary"] = vectors("U_boundary", st.Uboundary);
-    d.arrays["U_patch_values"] = vectors("U_patch_values", st.UpatchValues);
-    d.arrays["U_old"] = vectors("U_old", st.Uold);
-    d.arrays["U_old_old"] = vectors("U_old_old", st.UoldOld);
-    d.arrays["p_cells"] = scalars("p_cells", st.p);
-    d.arrays["p_boundary"] = scalars("p_boundary", st.pboundary);
-    d.arrays["p_patch_values"] = scalars("p_patch_values", st.ppatchValues);
-    d.arrays["phi"] = scalars("phi", st.phi);
-    d.arrays["phi_old"] = scalars("phi_old", st.phiOld);
-    d.arrays["phi_old_old"] = scalars("phi_old_old", st.phiOldOld);
-    d.arrays["grad_p"] = vectors("grad_p", st.gradP);
+    for (auto [name, v] : {std::pair{"U_cells", &st.U},
+                           {"U_boundary", &st.Uboundary},
+                           {"U_patch_values", &st.UpatchValues},
+                           {"U_old", &st.Uold},
+                           {"U_old_old", &st.UoldOld},
+                           {"grad_p", &st.gradP}})
+        d.arrays[name] = vectors(name, std::move(*v));
+    for (auto [name, v] : {std::pair{"p_cells", &st.p},
+                           {"p_boundary", &st.pboundary},
+                           {"p_patch_values", &st.ppatchValues},
+                           {"phi", &st.phi},
+                           {"phi_old", &st.phiOld},
+                           {"phi_old_old", &st.phiOldOld}})
+        d.arrays[name] = scalars(name, std::move(*v));
     // the states of the sources, the body and its controllers (not mesh data: the same on
     // every rank)
     auto global = [&](const std::string& dataset, std::vector<double> v) {
