@@ -102,11 +102,20 @@ void GradientScheme::build() const {
     }
     lsInverse_.resize(G.size());
     const Eigen::Matrix3d nn = emptyNormal_ * emptyNormal_.transpose();
-    for (std::size_t c = 0; c < G.size(); ++c) lsInverse_[c] = (G[c] + nn).inverse();
+    for (std::size_t c = 0; c < G.size(); ++c) {
+        const Eigen::Matrix3d inv = (G[c] + nn).inverse();
+        lsInverse_[c] = {inv(0, 0), inv(0, 1), inv(0, 2), inv(1, 1), inv(1, 2), inv(2, 2)};
+    }
 }
 
 namespace {
 using Mat3 = Eigen::Matrix3d;
+// the symmetric 3x3 matrix of its upper triangle xx, xy, xz, yy, yz, zz (lsInverse_)
+inline Mat3 unpackSymmetric(const std::array<double, 6>& s) {
+    Mat3 m;
+    m << s[0], s[1], s[2], s[1], s[3], s[4], s[2], s[4], s[5];
+    return m;
+}
 // acc += d v^T element by element: each element takes the one product and the one sum it
 // takes through a temporary d v^T, without the temporary, which the compiler built on the
 // stack with mixed store widths so that the loads summing it stalled (half the time of the
@@ -211,7 +220,7 @@ void GradientScheme::leastSquares(const std::array<const GradientScheme*, N>& sc
             }
         });
         for (std::size_t i = 0; i < N; ++i) {
-            G gc = (schemes[i]->lsInverse_[c] * acc[i]).eval();
+            G gc = (unpackSymmetric(schemes[i]->lsInverse_[c]) * acc[i]).eval();
             if (project2D) project(gc, n2D);
             (*g[i])[c] = gc;
         }
@@ -274,7 +283,7 @@ template <class T> void GradientScheme::limit(const VolField<T>& fld, CellGradie
         const auto& gc = g[c];
         forEachCellFace(m, c, [&](Label f, bool owned) {
             const Vec3 r =
-                owned ? Vec3(m.Cf[f] - m.C[c]) : Vec3(m.Cf[f] - m.neighbourShift[f] - m.C[c]);
+                owned ? Vec3(m.Cf[f] - m.C[c]) : Vec3(m.Cf[f] - m.neighbourShiftOf(f) - m.C[c]);
             const T dv = dotGrad(r, gc);
             for (int k = 0; k < nc; ++k) {
                 const double d2 = Components<T>::get(dv, k);

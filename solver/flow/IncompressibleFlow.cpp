@@ -389,21 +389,30 @@ Residuals IncompressibleFlow::outerIteration(bool transient, double alphaU, doub
     // owned cells (rows, cell loops) and owned + ghost (cell arrays that faces read)
     const Label nc = m.nCells, nt = m.nCellsWithGhosts(), nf = m.nFaces(), ni = m.nInternalFaces();
     Residuals res;
-    const std::vector<Vec3> Uprev = U.cells;
-    const std::vector<double> phiPrev = phi;
+    // the previous iterate, for the relaxation term of the face flux
+    std::vector<Vec3> Uprev;
+    std::vector<double> phiPrev;
+    if (alphaU < 1.0) {
+        Uprev = U.cells;
+        phiPrev = phi;
+    }
 
     // ---- momentum predictor
     // grad U of both schemes from one pass over the faces: the plain fit for the
     // non-orthogonal, skewness and transposed-stress terms, the 1/|d|^2-weighted one for the
-    // upwind reconstruction (not kept: it is the size of a field of matrices)
+    // upwind reconstruction (not kept: it is the size of a field of matrices, freed before
+    // the diffusion matrix is built)
     auto [gradU, gradUUpwind] = gradients(grad_, gradConvection_, U);
-    FvMatrix<Vec3> UEqn =
-        fvm::div(relativeFlux(), U, s_.convection, gradUUpwind) - fvm::laplacian(nuFace_, U, gradU);
+    FvMatrix<Vec3> UEqn = fvm::div(relativeFlux(), U, s_.convection, gradUUpwind);
     std::vector<Eigen::Matrix3d>().swap(gradUUpwind);
+    UEqn -= fvm::laplacian(nuFace_, U, gradU);
     // the transposed part of the viscous stress, div(nu (grad U)^T), vanishes for
     // constant nu and solenoidal U; with an eddy viscosity it is the explicit
     // div(nu_eff dev2((grad U)^T)) (the trace part removed, as OpenFOAM's divDevReff)
     if (eddyViscosity_) UEqn.source = addTransposedStress(UEqn.source, gradU);
+    // only the skewness correction of the relaxation term reads it again: else its 72 B a
+    // cell are not held through the pressure solve, where the run's memory peaks
+    if (!skewed_ || alphaU >= 1.0) decltype(gradU)().swap(gradU);
     const bool bdf2 = transient && ts_.secondOrder();
     if (transient) UEqn += fvm::ddt(U, Uold_, UoldOld_, ts_);
     if (!momentumSource.empty()) UEqn.addVolumeSource(momentumSource);
@@ -451,14 +460,20 @@ Residuals IncompressibleFlow::outerIteration(bool transient, double alphaU, doub
         HbyA.patches = U.patches;
         for (auto& pf : HbyA.patches)
             if (pf.kind == BcKind::inletOutlet) pf.kind = BcKind::zeroGradient;
-        const std::vector<Vec3> H = UEqn.H(U.cells);
-        parallelFor(nc, [&](Label c) { HbyA.cells[c] = H[c] / A[c]; });
+        {
+            const std::vector<Vec3> H = UEqn.H(U.cells);
+            parallelFor(nc, [&](Label c) { HbyA.cells[c] = H[c] / A[c]; });
+        }
         if (simplec) {
             const auto H1 = UEqn.A.sumOffDiag();
             rAtU.resize(static_cast<std::size_t>(nt));
             parallelFor(nc, [&](Label c) { rAtU[c] = m.V[c] / (A[c] + H1[c]); });
             m.halo.exchange(rAtU);
         }
+        // the last corrector is done with the momentum equation: it is not held through
+        // the pressure solve, where the memory of an outer iteration peaks
+        const bool lastCorrector = corr + 1 == nCorr;
+        if (lastCorrector) UEqn.release();
         if (emptyDir_.squaredNorm() > 0)
             for (auto& h : HbyA.cells) h -= emptyDir_ * emptyDir_.dot(h);
         HbyA.updateGhosts();
@@ -488,6 +503,11 @@ Residuals IncompressibleFlow::outerIteration(bool transient, double alphaU, doub
                 phiHbyA[f] += (1 - alphaU) * (phiPrev[f] - interpolatedFlux(Uprev, f) -
                                               (skewed_ ? skewCorrection(m, gradU, f) : 0.0));
             });
+            if (lastCorrector) {
+                decltype(Uprev)().swap(Uprev);
+                decltype(phiPrev)().swap(phiPrev);
+                decltype(gradU)().swap(gradU);
+            }
         }
         if (transient) {
             // the old face fluxes' departure d = phi - (U_f.S + skewness correction) from the
@@ -527,7 +547,7 @@ Residuals IncompressibleFlow::outerIteration(bool transient, double alphaU, doub
             const std::vector<Vec3>& gp = (s_.nonOrthCorrectors > 0) ? gradP : noGrad;
             FvMatrix<double> pEqn = fvm::laplacian(rAf, p, gp);
             // laplacian(rA, p) = div(phiHbyA); negated so the matrix is positive definite
-            LduMatrix Ap = pEqn.A;
+            LduMatrix Ap = std::move(pEqn.A);
             std::vector<double> b(static_cast<std::size_t>(nc));
             parallelFor(nc, [&](Label c) {
                 Ap.diag[c] = -(Ap.diag[c] + pEqn.bDiag[c]);
