@@ -229,7 +229,7 @@ gradients(const GradientScheme& a, const GradientScheme& b, const VolField<T>& f
     using G = typename GradType<T>::type;
     if (&a.mesh() != &b.mesh())
         throw std::logic_error("gradients: two schemes on one mesh expected");
-    if (a.method_ == b.method_ && a.limiter_ == b.limiter_) {
+    if (a.sameAs(b)) {
         CellGradients<T> g = a(f);
         return {g, g};
     }

@@ -31,6 +31,10 @@ public:
                    GradientLimiter limiter = GradientLimiter::none);
     template <class T> CellGradients<T> operator()(const VolField<T>& f) const;
     const Mesh& mesh() const { return *mesh_; }
+    /// Whether o gives the same gradients, bit for bit: the same mesh, method and limiter.
+    bool sameAs(const GradientScheme& o) const {
+        return mesh_ == o.mesh_ && method_ == o.method_ && limiter_ == o.limiter_;
+    }
 
     /// {a(f), b(f)}, bit for bit, for two schemes on the same mesh. Two least-squares
     /// schemes of different methods share one pass over the faces: each face difference is
@@ -75,10 +79,10 @@ public:
         geometry_ = f.mesh().geometryVersion;
         taken_ = true;
     }
-    void clear() {
+    void clear() { // and free the copies
         taken_ = false;
-        cells_.clear();
-        boundary_.clear();
+        cells_ = std::vector<T>();
+        boundary_ = std::vector<T>();
     }
     /// Collective: whether, on every rank, f has the values taken, bit for bit, and the mesh
     /// has not moved since.

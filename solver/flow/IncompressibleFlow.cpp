@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <tuple>
 
 namespace freerun::flow {
 
@@ -128,6 +129,16 @@ void IncompressibleFlow::setEddyViscosity(const std::vector<double>& nut,
     eddyViscosity_ = true;
 }
 
+void IncompressibleFlow::offerVelocityGradient(const core::GradientScheme& scheme,
+                                               std::vector<Eigen::Matrix3d> gradU) {
+    offeredGradUOf_.clear();
+    offeredGradU_ = std::vector<Eigen::Matrix3d>();
+    if (!scheme.sameAs(grad_) || gradU.size() != static_cast<std::size_t>(mesh_.nCellsWithGhosts()))
+        return;
+    offeredGradU_ = std::move(gradU);
+    offeredGradUOf_.take(U);
+}
+
 void IncompressibleFlow::updateBackflowValues() {
     // pressure outlets: inflowing faces take only the normal component of the cell value
     for (std::size_t pi = 0; pi < mesh_.patches.size(); ++pi) {
@@ -144,6 +155,7 @@ void IncompressibleFlow::updateBackflowValues() {
 
 void IncompressibleFlow::initialise() {
     gradPOf_.clear();
+    offeredGradUOf_.clear();
     U.updateGhosts();
     p.updateGhosts();
     if (pinCell_ >= 0) pRef_ = p.cells[pinCell_];
@@ -232,6 +244,8 @@ void IncompressibleFlow::setState(const FlowState& st) {
     phiOldOld_ = st.phiOldOld;
     gradP_ = st.gradP;
     gradPOf_.clear(); // gradP_ is the saved one; the next gradient is taken anew
+    offeredGradUOf_.clear();
+    offeredGradU_ = std::vector<Eigen::Matrix3d>();
     time_ = st.time;
     steps_ = st.steps;
     lastStep_ = st.lastStep;
@@ -393,9 +407,19 @@ Residuals IncompressibleFlow::outerIteration(bool transient, double alphaU, doub
 
     // ---- momentum predictor
     // grad U of both schemes from one pass over the faces: the plain fit for the
-    // non-orthogonal, skewness and transposed-stress terms, the 1/|d|^2-weighted one for the
-    // upwind reconstruction (not kept: it is the size of a field of matrices)
-    auto [gradU, gradUUpwind] = gradients(grad_, gradConvection_, U);
+    // non-orthogonal, skewness and transposed-stress terms (the turbulence model's of this U
+    // if it offered one), the 1/|d|^2-weighted one for the upwind reconstruction (not kept:
+    // it is the size of a field of matrices)
+    std::vector<Eigen::Matrix3d> gradU, gradUUpwind;
+    if (offeredGradUOf_.matches(U)) {
+        gradU.swap(offeredGradU_);
+        gradUUpwind = gradConvection_(U);
+    } else {
+        std::tie(gradU, gradUUpwind) = gradients(grad_, gradConvection_, U);
+    }
+    // an offer holds for the next iteration only
+    offeredGradU_ = std::vector<Eigen::Matrix3d>();
+    offeredGradUOf_.clear();
     FvMatrix<Vec3> UEqn =
         fvm::div(relativeFlux(), U, s_.convection, gradUUpwind) - fvm::laplacian(nuFace_, U, gradU);
     std::vector<Eigen::Matrix3d>().swap(gradUUpwind);

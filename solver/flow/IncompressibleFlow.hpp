@@ -188,6 +188,12 @@ public:
     /// takes the explicit part div(nu_eff dev2(grad U^T)) of the Reynolds stress.
     void setEddyViscosity(const std::vector<double>& nutCells,
                           const std::vector<double>& nutBoundary);
+    /// grad U of the present U that another participant took with `scheme` after the
+    /// velocity correction (the turbulence model): the next outer iteration takes it for its
+    /// unweighted fit if `scheme` gives the flow's gradients (GradientScheme::sameAs) and U
+    /// has not changed since, bit for bit; otherwise it is dropped.
+    void offerVelocityGradient(const core::GradientScheme& scheme,
+                               std::vector<Eigen::Matrix3d> gradU);
     /// Effective kinematic viscosity nu + nu_t on face f, m^2/s.
     double nuEffective(Label f) const { return nuFace_[static_cast<std::size_t>(f)]; }
 
@@ -223,6 +229,8 @@ private:
     std::vector<Vec3> gradP_; ///< latest pressure gradient (boundary extrapolation)
     /// p as gradP_ was computed from it (empty after a restart: gradP_ came from the state)
     core::FieldSnapshot<double> gradPOf_;
+    std::vector<Eigen::Matrix3d> offeredGradU_; ///< offerVelocityGradient's, until it is used
+    core::FieldSnapshot<Vec3> offeredGradUOf_;  ///< U as offeredGradU_ was taken from it
     /// Boundary values of p: its conditions, and linear extrapolation where U is fixed.
     void correctPressureBoundary();
     /// grad p of the present p (and gradP_ := it); unchanged p since the last call, as from

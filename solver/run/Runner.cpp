@@ -175,11 +175,14 @@ public:
         : tm_(tm), fl_(fl) {}
     void beginStep(const core::TimeStep&) override { tm_.storeOldTime(); }
     void endIteration(const core::TimeStep& ts, flow::Residuals& r) override {
-        for (const auto& t : tm_.correct(fl_.U, fl_.relativeFlux(), ts)) {
+        std::vector<Eigen::Matrix3d> gradU;
+        for (const auto& t : tm_.correct(fl_.U, fl_.relativeFlux(), ts, &gradU)) {
             r.transport.emplace_back(t.field, t.residual);
             r.iterationsTransport = std::max(r.iterationsTransport, t.iterations);
         }
         fl_.setEddyViscosity(tm_.nut(), tm_.nutBoundary());
+        // the flow's next outer iteration starts from this U (unless something changes it)
+        fl_.offerVelocityGradient(tm_.gradientScheme(), std::move(gradU));
     }
 
 private:

@@ -94,15 +94,17 @@ void TurbulenceModel::storeOldTime() {
 
 std::vector<TransportResidual> TurbulenceModel::correct(const VectorField& U,
                                                         const std::vector<double>& phi,
-                                                        const core::TimeStep& ts) {
+                                                        const core::TimeStep& ts,
+                                                        std::vector<Eigen::Matrix3d>* gradUOut) {
     if (mesh_.shapeVersion != shapeVersion_)
         throw std::logic_error("turbulence: the mesh changed shape since the wall distance was "
                                "computed (only rigid motion of the whole mesh is supported)");
-    const auto gradU = grad_(U);
+    auto gradU = grad_(U);
     wall_.update(U);
     auto res = solve(U, gradU, phi, ts);
     computeViscosity(U, gradU);
     finishViscosity();
+    if (gradUOut) *gradUOut = std::move(gradU);
     return res;
 }
 

@@ -79,9 +79,14 @@ public:
     const TurbulenceSettings& settings() const { return s_; }
 
     /// One steady iteration (ts.dt = 0) or one time step ts: solves the model's equations
-    /// with the current U and face fluxes, then updates the eddy viscosity.
+    /// with the current U and face fluxes, then updates the eddy viscosity. `gradU`, if
+    /// given, receives the model's grad U (gradientScheme()), for the flow's next outer
+    /// iteration, which starts from the same U.
     std::vector<TransportResidual> correct(const VectorField& U, const std::vector<double>& phi,
-                                           const core::TimeStep& ts = {});
+                                           const core::TimeStep& ts = {},
+                                           std::vector<Eigen::Matrix3d>* gradU = nullptr);
+    /// The scheme of the model's gradients (of U and of the transported fields).
+    const core::GradientScheme& gradientScheme() const { return grad_; }
     /// Transient runs: keep the present fields as the old time levels (before a step).
     void storeOldTime();
 

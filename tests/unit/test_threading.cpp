@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <functional>
 #include <string>
 #include <tuple>
@@ -161,7 +162,10 @@ std::vector<double> allKernels() {
 }
 
 /// Three SIMPLEC iterations of a lid-driven cavity on the perturbed box.
-std::vector<double> simpleIterations() {
+/// What the iterations are offered as grad U between them (the turbulence model's, Runner).
+enum class Offer { none, sameScheme, zerosOfGauss, zerosOfSameScheme };
+
+std::vector<double> simpleIterations(Offer offer = Offer::none) {
     const Mesh& m = theMesh();
     flow::FlowSettings st;
     st.nu = 0.01;
@@ -177,7 +181,12 @@ std::vector<double> simpleIterations() {
                   Vec3(1, 0, 0));
     fl.initialise();
     std::vector<double> out;
+    const GradientScheme same(m, st.gradient), gauss(m, GradientMethod::gauss);
     for (int it = 0; it < 3; ++it) {
+        const std::vector<Mat3> zeros(static_cast<std::size_t>(m.nCellsWithGhosts()), Mat3::Zero());
+        if (offer == Offer::sameScheme) fl.offerVelocityGradient(same, same(fl.U));
+        if (offer == Offer::zerosOfGauss) fl.offerVelocityGradient(gauss, zeros);
+        if (offer == Offer::zerosOfSameScheme) fl.offerVelocityGradient(same, zeros);
         const auto r = fl.iterate();
         put(out, r.Ux);
         put(out, r.p);
@@ -390,7 +399,20 @@ TEST(Threading, KernelsBitIdenticalFor1To3Threads) {
 }
 
 TEST(Threading, SimplecIterationsBitIdenticalFor1To3Threads) {
-    expectBitIdentical(simpleIterations, "3 SIMPLEC iterations");
+    expectBitIdentical([] { return simpleIterations(); }, "3 SIMPLEC iterations");
+}
+
+// The momentum predictor takes an offered grad U in place of its own, so it must be
+// offered only what it would compute: of the present U with its scheme.
+TEST(Threading, OfferedVelocityGradientIsTakenOnlyWhereItIsTheFlowsOwn) {
+    const auto own = simpleIterations();
+    auto same = [&](const std::vector<double>& o) {
+        return o.size() == own.size() &&
+               std::memcmp(o.data(), own.data(), own.size() * sizeof(double)) == 0;
+    };
+    EXPECT_TRUE(same(simpleIterations(Offer::sameScheme)));
+    EXPECT_TRUE(same(simpleIterations(Offer::zerosOfGauss)));       // another scheme's: dropped
+    EXPECT_FALSE(same(simpleIterations(Offer::zerosOfSameScheme))); // taken as it is
 }
 
 TEST(Threading, GathersEqualSerialFaceLoops) {
