@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <stdexcept>
+#include <tuple>
 
 namespace freerun::flow {
 
@@ -129,6 +130,16 @@ void IncompressibleFlow::setEddyViscosity(const std::vector<double>& nut,
     eddyViscosity_ = true;
 }
 
+void IncompressibleFlow::offerVelocityGradient(const core::GradientScheme& scheme,
+                                               std::vector<Eigen::Matrix3d> gradU) {
+    offeredGradUOf_.clear();
+    offeredGradU_ = std::vector<Eigen::Matrix3d>();
+    if (!scheme.sameAs(grad_) || gradU.size() != static_cast<std::size_t>(mesh_.nCellsWithGhosts()))
+        return;
+    offeredGradU_ = std::move(gradU);
+    offeredGradUOf_.take(U);
+}
+
 void IncompressibleFlow::updateBackflowValues() {
     // pressure outlets: inflowing faces take only the normal component of the cell value
     for (std::size_t pi = 0; pi < mesh_.patches.size(); ++pi) {
@@ -145,6 +156,7 @@ void IncompressibleFlow::updateBackflowValues() {
 
 void IncompressibleFlow::initialise() {
     gradPOf_.clear();
+    offeredGradUOf_.clear();
     U.updateGhosts();
     p.updateGhosts();
     if (pinCell_ >= 0) pRef_ = p.cells[pinCell_];
@@ -233,6 +245,8 @@ void IncompressibleFlow::setState(const FlowState& st) {
     phiOldOld_ = st.phiOldOld;
     gradP_ = st.gradP;
     gradPOf_.clear(); // gradP_ is the saved one; the next gradient is taken anew
+    offeredGradUOf_.clear();
+    offeredGradU_ = std::vector<Eigen::Matrix3d>();
     time_ = st.time;
     steps_ = st.steps;
     lastStep_ = st.lastStep;
@@ -399,10 +413,19 @@ Residuals IncompressibleFlow::outerIteration(bool transient, double alphaU, doub
 
     // ---- momentum predictor
     // grad U of both schemes from one pass over the faces: the plain fit for the
-    // non-orthogonal, skewness and transposed-stress terms, the 1/|d|^2-weighted one for the
-    // upwind reconstruction (not kept: it is the size of a field of matrices, freed before
-    // the diffusion matrix is built)
-    auto [gradU, gradUUpwind] = gradients(grad_, gradConvection_, U);
+    // non-orthogonal, skewness and transposed-stress terms (the turbulence model's of this U
+    // if it offered one), the 1/|d|^2-weighted one for the upwind reconstruction (not kept:
+    // it is the size of a field of matrices, freed before the diffusion matrix is built)
+    std::vector<Eigen::Matrix3d> gradU, gradUUpwind;
+    if (offeredGradUOf_.matches(U)) {
+        gradU.swap(offeredGradU_);
+        gradUUpwind = gradConvection_(U);
+    } else {
+        std::tie(gradU, gradUUpwind) = gradients(grad_, gradConvection_, U);
+    }
+    // an offer holds for the next iteration only
+    offeredGradU_ = std::vector<Eigen::Matrix3d>();
+    offeredGradUOf_.clear();
     FvMatrix<Vec3> UEqn = fvm::div(relativeFlux(), U, s_.convection, gradUUpwind);
     std::vector<Eigen::Matrix3d>().swap(gradUUpwind);
     UEqn -= fvm::laplacian(nuFace_, U, gradU);
