@@ -254,9 +254,11 @@ if os.path.exists(doc):
 # B per internal face.
 own = [
     ("copies of U and phi (Uprev, phiPrev)", 48, 16),
-    ("grad U twice: least squares (diffusion) and weighted (convection); U, lsInverse "
-     "(72), delta, owner/neighbour, write the 3x3 gradient", 2 * 172, 2 * 42),
-    ("grad p twice (before the momentum solve, after the correction) and its copy", 2 * 156, 2 * 42),
+    ("grad U of both fits, least squares (diffusion) and weighted (convection), in one pass: "
+     "U, two packed lsInverse (48 each), delta, owner/neighbour, write two 3x3 gradients",
+     264, 42),
+    ("grad p once (after the correction; the next iteration reuses it), with the snapshot of p "
+     "that proves p unchanged (copy, compare)", 156, 42),
     ("convection matrix: zero-filled LDU + source (56 B/cell, 16 B/face); face loop phi, "
      "weight, Cf, neighbourShift, U, C, grad U, upper/lower, correction; cell gather", 212, 186),
     ("diffusion matrix: zero fill; face loop Sf, delta, nu_f, weight, grad U, upper/lower, "
@@ -268,9 +270,10 @@ own = [
      "factors, BiCGStab vectors", 728, 78),
     ("pressure-equation inputs: A, rAU, H(U), HbyA, H1 = sum of off-diagonals, rAtU", 320, 60),
     ("face fluxes: phiHbyA, rA_f, Majumdar relaxation term, SIMPLEC shift, div phiHbyA", 204, 306),
-    ("pressure matrix: Laplacian (zero fill, face loop, gather), copy, negation, pPrev", 140, 194),
-    ("p solve, freerun's part: initial residual and norm, CSR copy for hypre (12 B per "
-     "non-zero, written and copied by IJMatrixSetValues/Assemble), update, final residual", 352, 238),
+    ("pressure matrix: Laplacian (zero fill, face loop, gather), moved (not copied), negation, "
+     "pPrev", 124, 162),
+    ("p solve, freerun's part: initial residual and norm, CSR rows for hypre (12 B per "
+     "non-zero, written in blocks straight into hypre's matrix), update, final residual", 340, 214),
     ("flux correction (laplacianFlux), phi = phiHbyA - flux, continuity error, U = HbyA - rA grad p", 116, 130),
 ]
 bicg = (3 * 384, 132)  # one BiCGStab-DILU iteration of the three components together: 4
