@@ -13,6 +13,7 @@ root="$(dirname "$here")"
 build="${1:-$root/build/release}"
 work="$(mktemp -d /tmp/freerun-bench-pitzDaily.XXXX)"
 np="${NP:-2}"
+load0="$(cut -d' ' -f1 /proc/loadavg)"  # the timings mean little on a loaded machine
 export OMP_NUM_THREADS=1 OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 tutorial=/usr/share/doc/openfoam-examples/examples/incompressible/simpleFoam/pitzDaily
 export WM_PROJECT_DIR=/usr/share/openfoam
@@ -117,13 +118,14 @@ PY
 echo "$table"
 doc="$root/docs/performance.md"
 [ -f "$doc" ] || printf '# Performance\n\n' > "$doc"
-/usr/bin/python3 - "$doc" "$table" "$(date -u +%Y-%m-%d)" "$(nproc)" <<'PY'
+/usr/bin/python3 - "$doc" "$table" "$(date -u +%Y-%m-%d)" "$(env -u OMP_NUM_THREADS nproc)" \
+    "$load0" "$(cut -d' ' -f1 /proc/loadavg)" <<'PY'
 import sys, re
-doc, table, day, cores = sys.argv[1:]
+doc, table, day, cores, load0, load1 = sys.argv[1:]
 text = open(doc).read()
 section = (f"<!-- bench:pitzDaily-laminar begin -->\n"
-           f"Measured {day} by `bench/pitzdaily_vs_openfoam.sh` on this {cores}-core machine, one core "
-           f"per process. Laminar pitzDaily (12225 cells, OpenFOAM's blockMesh), linear-upwind "
+           f"Measured {day} by `bench/pitzdaily_vs_openfoam.sh` on this {cores}-core machine (load average {load0} at "
+           f"the start, {load1} at the end), one core per process. Laminar pitzDaily (12225 cells, OpenFOAM's blockMesh), linear-upwind "
            f"convection, SIMPLEC/consistent SIMPLE with U relaxation 0.9, both stopped when the "
            f"initial residuals of U and p fall below 1e-5. OpenFOAM uses the tutorial's GAMG for p "
            f"(relTol 0.1) and symGaussSeidel for U; freerun uses hypre BoomerAMG-PCG for p (relTol 0.01, one setup per 10 solves) and "
