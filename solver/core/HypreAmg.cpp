@@ -253,9 +253,10 @@ SolverStats solveHypreAmg(const LduMatrix& A, std::vector<double>& x, const std:
     if (reuse) {
         amg = kept->amg;
     } else {
-        if (kept && kept->amg) {
+        if (kept && kept->amg) { // the old setup and its matrix go before the new one is built
             HYPRE_BoomerAMGDestroy(kept->amg);
             kept->amg = nullptr;
+            kept->setupMatrix.reset();
         }
         amg = makeAmg(A.mesh().dimension == 3);
     }

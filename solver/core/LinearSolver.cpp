@@ -300,10 +300,13 @@ bicgstab(const LduMatrix& A, const std::vector<T>& D, std::vector<T>& x, std::ve
         }
         update(active,
                [&](Label c, int k) { at(sv[c], k) = at(r[c], k) - alpha[k] * at(v[c], k); });
+        // the half step may already meet the tolerances (absolute or relative, as OpenFOAM's
+        // PBiCGStab checks it): then x + alpha y is the solution and the second half, a
+        // preconditioner sweep and a product with A, is not needed
         const auto svMag = V.sumMag(sv);
         Mask<T> early{};
         for (int k = 0; k < N; ++k)
-            if (active[k] && svMag[k] / norm[k] < s.tolerance) {
+            if (active[k] && done(k, svMag[k] / norm[k])) {
                 early[k] = true;
                 st[k].finalResidual = svMag[k] / norm[k];
                 stop(k, it);
