@@ -93,14 +93,11 @@ text = re.sub(r"^schemes:\n(  .*\n)+",
 text += f"time:\n  step: {dt}\n  end: {dt}\n"
 open(dst, "w").write(text)
 PY
-"$exe" mesh "$work/mesh.yaml" --openfoam "$work/of" --set output.directory="$work/mesh" > "$work/log.mesh" 2>&1
-
-# --- the OpenFOAM case on that polyMesh
-of="$work/of"
-mkdir -p "$of/0" "$of/system"
-head='FoamFile { version 2.0; format ascii; class dictionary; object'
+# --- the OpenFOAM case on the polyMesh freerun exports
 # at rest at t = 0, the lid moving from the first step on: the impulsive start
-openfoam_cavity_fields "$of"
+openfoam_cavity_case "$work"
+of="$work/of"
+head='FoamFile { version 2.0; format ascii; class dictionary; object'
 # controlDict END STEPS: fixed deltaT, one write at END (freerun writes once at time.end)
 control_dict() {
   cat <<EOF

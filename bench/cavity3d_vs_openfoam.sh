@@ -49,13 +49,10 @@ text = open(sys.argv[1]).read()
 text = re.sub(r"^mesh:\n(  .*\n)+", "mesh:\n  type: openfoam\n  path: of\n", text, flags=re.M)
 open(sys.argv[2], "w").write(text)
 PY
-"$exe" mesh "$work/mesh.yaml" --openfoam "$work/of" --set output.directory="$work/mesh" > "$work/log.mesh" 2>&1
-
-# --- the OpenFOAM case on that polyMesh
+# --- the OpenFOAM case on the polyMesh freerun exports
+openfoam_cavity_case "$work"
 of="$work/of"
-mkdir -p "$of/0" "$of/system"
 head='FoamFile { version 2.0; format ascii; class dictionary; object'
-openfoam_cavity_fields "$of"
 # controlDict END: run to END iterations (or convergence) and write once, at the end
 control_dict() {
   cat <<EOF

@@ -19,6 +19,13 @@ print(f"{2 * one / two:.2f}")
 PY
 }
 
+# The OpenFOAM case WORK/of of the cavity: the polyMesh of the box deck WORK/mesh.yaml,
+# exported by $exe (`freerun mesh --openfoam`), and the fields of openfoam_cavity_fields.
+openfoam_cavity_case() {
+  "$exe" mesh "$1/mesh.yaml" --openfoam "$1/of" --set output.directory="$1/mesh" > "$1/log.mesh" 2>&1
+  openfoam_cavity_fields "$1/of"
+}
+
 # The constant/ and 0/ files of the cavity in the OpenFOAM case DIR (its polyMesh from
 # `freerun mesh --openfoam`): nu = 0.01 m^2/s, laminar, at rest, the lid at 1 m/s along x.
 openfoam_cavity_fields() {
