@@ -171,21 +171,20 @@ Solids addSolids(const PropellerModel& m, const BladeSections& s) {
     gmsh::vectorpair ducts;
     if (m.duct) {
         const DuctSpec& d = *m.duct;
-        // the section in the plane z = 0, chord along x, thickness towards +y (radius);
-        // its chord line at the radius that puts the narrowest inner radius at D_in / 2
+        // the section in the plane z = 0, chord along x with its leading edge upstream (+x,
+        // where the water comes from), thickness towards +y (radius); its chord line at the
+        // radius that puts the narrowest inner radius at D_in / 2
         const double tc = d.thicknessRatio, L = d.length;
         const double rc = 0.5 * d.innerDiameter + L * halfThickness(ThicknessForm::naca4, 0.3, tc);
         const SectionOutline o = sectionOutline(ThicknessForm::naca4, MeanLine::naca4, tc, 0.0, 60);
-        const double x0 = d.centre - 0.5 * L;
-        std::vector<int> back, face;
-        for (std::size_t i = o.x.size(); i-- > 0;)
-            back.push_back(occ::addPoint(x0 + L * o.x[i], rc + L * o.back[i], 0));
-        face.push_back(back.back());
-        for (std::size_t i = 1; i < o.x.size(); ++i)
-            face.push_back(occ::addPoint(x0 + L * o.x[i], rc + L * o.face[i], 0));
-        const int loop = occ::addCurveLoop(
-            {occ::addSpline(back), occ::addSpline(face), occ::addLine(face.back(), back.front())});
-        const int section = occ::addPlaneSurface({loop});
+        const double xLe = d.centre + 0.5 * L;
+        std::vector<Vec3> back, face;
+        for (std::size_t i = 0; i < o.x.size(); ++i) {
+            back.emplace_back(xLe - L * o.x[i], rc + L * o.back[i], 0);
+            face.emplace_back(xLe - L * o.x[i], rc + L * o.face[i], 0);
+        }
+        if (m.sharpTrailingEdge) closeTrailingEdge(back, face);
+        const int section = occ::addPlaneSurface({sectionWire(back, face)});
         // revolved in two halves: a whole turn makes a periodic face that Gmsh meshes
         // badly, as the hub's
         gmsh::vectorpair first, second;

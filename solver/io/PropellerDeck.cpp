@@ -218,7 +218,8 @@ Schema propellerSchema() {
     const Schema duct = mapOf({
         required("inner_diameter", number("m").gt(0),
                  "At the duct's narrowest (its largest thickness); larger than the diameter."),
-        required("length", number("m").gt(0), "Chord of the duct's section."),
+        required("length", number("m").gt(0),
+                 "Chord of the duct's section, its leading edge forward (+x)."),
         withDefault("thickness_ratio", number().gt(0).lt(0.4), "0.12",
                     "t / length of its NACA 4-digit section (symmetric)."),
         withDefault("centre", number("m"), "0", "x of the duct's mid-length."),

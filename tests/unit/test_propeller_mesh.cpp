@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -18,6 +19,22 @@ using namespace freerun::mesh;
 
 namespace {
 
+/// The default spec for `m` with the domain (diameter, upstream, downstream) and the sizes
+/// (blade, edge, region, far; m) given.
+PropellerMeshSpec specOf(const PropellerModel& m, std::array<double, 3> domain,
+                         std::array<double, 4> sizes, double curvaturePoints) {
+    PropellerMeshSpec s = propellerMeshDefaults(m);
+    s.domainDiameter = domain[0];
+    s.upstream = domain[1];
+    s.downstream = domain[2];
+    s.bladeSize = sizes[0];
+    s.edgeSize = sizes[1];
+    s.regionSize = sizes[2];
+    s.farSize = sizes[3];
+    s.curvaturePoints = curvaturePoints;
+    return s;
+}
+
 PropellerMeshSpec coarseB470() {
     PropellerModel m;
     m.blade = bSeriesBlade(0.25, 4, 1.0, 0.70, 0.167);
@@ -25,16 +42,7 @@ PropellerMeshSpec coarseB470() {
     m.hub.aft = 0.06;
     m.sections = 13;
     m.chordPoints = 16;
-    PropellerMeshSpec s = propellerMeshDefaults(m);
-    s.domainDiameter = 1.25;
-    s.upstream = 1.0;
-    s.downstream = 2.0;
-    s.bladeSize = 0.01;
-    s.edgeSize = 0.0025;
-    s.regionSize = 0.02;
-    s.farSize = 0.12;
-    s.curvaturePoints = 6;
-    return s;
+    return specOf(m, {1.25, 1.0, 2.0}, {0.01, 0.0025, 0.02, 0.12}, 6);
 }
 
 std::string failure(const PropellerMeshSpec& s) {
@@ -131,4 +139,58 @@ TEST(PropellerMesh, RefusesBadSpecs) {
     s.farSize = -1;
     EXPECT_NE(failure(s).find("sizes: far -1 m, expected a positive length"), std::string::npos)
         << failure(s);
+}
+
+// The ducted thruster of cases/thruster-bollard, coarser: the duct is a wall patch of the
+// CAD's area, its section's leading edge upstream (+x, where the water comes from), its
+// narrowest inner radius D_in / 2 at 0.3 of the chord from the leading edge (NACA 4-digit:
+// the largest thickness), and its trailing edge closed for meshing (the open NACA edge's
+// thin face made slivers: 110 faces above 70 deg on a ducted mesh of 148 k cells).
+TEST(PropellerMesh, DuctedThrusterHasItsDuctUpstreamAndClosed) {
+    PropellerModel m;
+    m.blade = bSeriesBlade(0.076, 3, 1.0, 0.65, 0.18);
+    m.hub.forward = 0.016;
+    m.hub.aft = 0.02;
+    const double L = 0.038, innerRadius = 0.040;
+    m.duct = DuctSpec{2 * innerRadius, L, 0.12, 0.0};
+    m.sections = 9;
+    m.chordPoints = 12;
+    const PropellerMeshSpec s = specOf(m, {0.3, 0.15, 0.3}, {0.004, 0.0012, 0.008, 0.04}, 4);
+    PropellerMeshReport r;
+    const Mesh mesh = makePropellerMesh(s, &r);
+    const int d = mesh.patchIndex("duct");
+    ASSERT_GE(d, 0);
+    const Patch& duct = mesh.patches[static_cast<std::size_t>(d)];
+    EXPECT_EQ(duct.type, PatchType::wall);
+    EXPECT_NEAR(patchArea(mesh, "duct") / r.ductArea - 1, 0, 1e-2);
+    // the duct's points: the narrowest radius and where it is, and the spread of radii at
+    // the trailing edge (x = -L/2)
+    double rMin = 1e9, xAtMin = 0, xMin = 1e9, xMax = -1e9;
+    for (Label f = duct.start; f < duct.start + duct.size; ++f)
+        for (Label k = mesh.faceOffsets[f]; k < mesh.faceOffsets[f + 1]; ++k) {
+            const Vec3& p = mesh.points[mesh.facePoints[k]];
+            const double rad = std::hypot(p.y(), p.z());
+            if (rad < rMin) rMin = rad, xAtMin = p.x();
+            xMin = std::min(xMin, p.x());
+            xMax = std::max(xMax, p.x());
+        }
+    double teLow = 1e9, teHigh = 0;
+    for (Label f = duct.start; f < duct.start + duct.size; ++f)
+        for (Label k = mesh.faceOffsets[f]; k < mesh.faceOffsets[f + 1]; ++k) {
+            const Vec3& p = mesh.points[mesh.facePoints[k]];
+            if (p.x() > xMin + 1e-6) continue;
+            teLow = std::min(teLow, std::hypot(p.y(), p.z()));
+            teHigh = std::max(teHigh, std::hypot(p.y(), p.z()));
+        }
+    std::printf("duct: x %.5f to %.5f m, narrowest radius %.5f m at x %.5f m; trailing edge "
+                "radii %.6f to %.6f m; %d cells\n",
+                xMin, xMax, rMin, xAtMin, teLow, teHigh, mesh.nCells);
+    EXPECT_NEAR(xMin, -0.5 * L, 1e-6);
+    EXPECT_NEAR(xMax, 0.5 * L, 1e-6);
+    // the chords of the inner circle put the triangles' points on it, not inside
+    EXPECT_NEAR(rMin, innerRadius, 2e-5);
+    EXPECT_NEAR(xAtMin, 0.5 * L - 0.3 * L, 0.1 * L);
+    EXPECT_LT(teHigh - teLow, 1e-6) << "the trailing edge is open";
+    const QualityReport q = assessQuality(mesh);
+    EXPECT_TRUE(q.ok()) << formatQualityReport(q);
 }
