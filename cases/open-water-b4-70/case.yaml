@@ -6,8 +6,8 @@
 #   freerun run cases/open-water-b4-70/case.yaml
 # KT = T / (rho n^2 D^4), KQ = Q / (rho n^2 D^5) with rho n^2 D^4 = 5630.5 N: the force
 # group `blades` gives T = Fx and Q = -Mx (the water turns the propeller backwards).
-# This is the coarse mesh (about 61 000 tetrahedra); README.md has what it gives, beside
-# the B-series polynomials and OpenFOAM on the same mesh.
+# This is the coarse mesh (about 55 000 tetrahedra and 57 500 prisms in 8 layers on the
+# walls); README.md has what it gives, beside the B-series polynomials and OpenFOAM.
 case: open-water-b4-70
 mesh:
   type: propeller
@@ -20,6 +20,9 @@ mesh:
   cad: {sections: 13, chord_points: 16}
   domain: {diameter: 1.25, upstream: 1.0, downstream: 2.0}            # m: 5 D, 4 D, 8 D
   sizes: {blade: 0.01, edge: 0.0025, region: 0.02, far: 0.12, curvature_points: 6}   # m
+  # prisms on the blades and hub: the first layer at y+ 60 on a flat plate at the section's
+  # speed at 0.7 R, sqrt(4.75^2 + (0.7 pi 38 0.25)^2) = 21.43 m/s (6.8e-5 m)
+  layers: {count: 8, growth_ratio: 1.35, target_yplus: 60, speed: 21.43}
 fluid:
   density: 998.2                  # kg/m^3, fresh water at 20 degC
   kinematic_viscosity: 1.0e-6     # m^2/s

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <map>
 #include <numbers>
 #include <set>
 
@@ -76,6 +77,75 @@ std::vector<int> tagsOf(const gmsh::vectorpair& dimTags, int dim) {
     return t;
 }
 
+/// Prism layers on the walls (PrismLayers.hpp) inside the session's model, meshed in 2-D:
+/// the walls' triangles are grown into the rotating region's fluid, the layers' top becomes
+/// a discrete surface with new Gmsh nodes, and the region's fluid volume is replaced by a
+/// discrete volume between that top and the region's interface, which Gmsh then fills with
+/// tetrahedra (only entities without a mesh are meshed).
+struct WallLayers {
+    WallTriangles wall;                ///< oriented into the fluid
+    std::vector<std::size_t> wallTags; ///< Gmsh node of each wall point
+    std::vector<std::size_t> topTags;  ///< Gmsh node of each point of the top layer
+    GrownLayers grown;
+    int volume = -1; ///< the discrete volume of the rotating fluid above the layers
+};
+
+WallLayers growWallLayers(const LayerSpec& spec, const std::vector<int>& wallFaces,
+                          int fluidRegion) {
+    WallLayers L;
+    std::vector<std::size_t> tags;
+    std::vector<double> xyz, uvw;
+    gmsh::model::mesh::getNodes(tags, xyz, uvw, -1, -1, true, false);
+    std::map<std::size_t, std::size_t> at;
+    std::size_t maxTag = 0;
+    for (std::size_t i = 0; i < tags.size(); ++i) {
+        at[tags[i]] = i;
+        maxTag = std::max(maxTag, tags[i]);
+    }
+    std::map<std::size_t, Label> local;
+    for (int f : wallFaces) {
+        std::vector<std::size_t> elements, nodes;
+        gmsh::model::mesh::getElementsByType(2, elements, nodes, f); // 3-node triangles
+        for (std::size_t k = 0; k + 2 < nodes.size(); k += 3) {
+            std::array<Label, 3> t{};
+            for (int j = 0; j < 3; ++j) {
+                const auto [it, added] =
+                    local.emplace(nodes[k + j], static_cast<Label>(L.wallTags.size()));
+                if (added) {
+                    const std::size_t i = at.at(nodes[k + j]);
+                    L.wall.points.emplace_back(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]);
+                    L.wallTags.push_back(nodes[k + j]);
+                }
+                t[j] = it->second;
+            }
+            L.wall.triangles.push_back(t);
+        }
+    }
+    // out of the solids is into the fluid
+    orientOutOfSolids(L.wall);
+    L.grown = growLayers(L.wall, spec);
+    const std::size_t n = L.wall.points.size();
+    const int top = gmsh::model::addDiscreteEntity(2);
+    std::vector<double> coords;
+    for (std::size_t i = 0; i < n; ++i) {
+        L.topTags.push_back(maxTag + 1 + i);
+        const Vec3& p = L.grown.points[(spec.count - 1) * n + i];
+        coords.insert(coords.end(), {p.x(), p.y(), p.z()});
+    }
+    gmsh::model::mesh::addNodes(2, top, L.topTags, coords);
+    std::vector<std::size_t> triangles;
+    for (const auto& t : L.wall.triangles)
+        for (Label v : t) triangles.push_back(L.topTags[static_cast<std::size_t>(v)]);
+    gmsh::model::mesh::addElementsByType(top, 2, {}, triangles);
+    std::vector<int> bounding{top};
+    for (int f : boundarySurfaces(fluidRegion))
+        if (std::count(wallFaces.begin(), wallFaces.end(), f) == 0) bounding.push_back(f);
+    gmsh::model::removeEntities({{3, fluidRegion}}, false);
+    L.volume = gmsh::model::addDiscreteEntity(3, -1, bounding);
+    gmsh::option::setNumber("Mesh.MeshOnlyEmpty", 1);
+    return L;
+}
+
 } // namespace
 
 PropellerMeshSpec propellerMeshDefaults(const PropellerModel& propeller) {
@@ -99,6 +169,7 @@ PropellerMeshSpec propellerMeshDefaults(const PropellerModel& propeller) {
 
 void validate(const PropellerMeshSpec& s) {
     validate(s.propeller);
+    if (s.layers.count > 0) validate(s.layers);
     auto positive = [](double v, const char* what) {
         if (!(std::isfinite(v) && v > 0))
             fail(std::string(what) + " " + numberText(v) + " m, expected a positive length");
@@ -170,11 +241,14 @@ MeshSize propellerMeshSize(const PropellerMeshSpec& s) {
     // the wetted area: the blades' both sides (Z times the expanded area, twice) and the hub
     const PropellerModel& m = s.propeller;
     const double hubRadius = 0.5 * m.blade.hubRatio * D;
-    const double walls = 2 * expandedAreaRatio(m.blade) * pi * (R * R - hubRadius * hubRadius) +
-                         2 * pi * hubRadius * (m.hub.forward + m.hub.aft);
+    double walls = 2 * expandedAreaRatio(m.blade) * pi * (R * R - hubRadius * hubRadius) +
+                   2 * pi * hubRadius * (m.hub.forward + m.hub.aft);
+    if (m.duct) walls += 2 * pi * m.duct->innerDiameter * m.duct->length; // inside and out
     auto tets = [](double volume, double h) { return volume / (h * h * h / (6 * std::sqrt(2.0))); };
+    // the layers: a stack of prisms on each wall triangle (of area sqrt(3) h^2 / 4)
+    const double prisms = s.layers.count * walls / (std::sqrt(3.0) / 4 * s.bladeSize * s.bladeSize);
     const double cells = 1.3 * (tets(region, s.regionSize) + tets(domain - region, s.farSize) +
-                                tets(walls * s.regionSize, s.bladeSize));
+                                tets(walls * s.regionSize, s.bladeSize) + prisms);
     MeshSize size;
     const auto clamp = [](double v) { return std::int64_t(std::min(v, 9e18)); };
     size.cells = clamp(cells);
@@ -294,6 +368,16 @@ Mesh makePropellerMesh(const PropellerMeshSpec& spec, PropellerMeshReport* repor
         gmsh::option::setNumber("Mesh.MeshSizeExtendFromBoundary", 1);
         gmsh::option::setNumber("Mesh.Algorithm3D", 1); // Delaunay: fewer slivers than HXT here
         gmsh::option::setNumber("Mesh.Optimize", 1);
+        std::vector<int> rotatingVolumes = fluidRegion;
+        WallLayers layers;
+        if (spec.layers.count > 0) {
+            gmsh::model::mesh::generate(2);
+            std::vector<int> walls = blades;
+            walls.insert(walls.end(), hub.begin(), hub.end());
+            walls.insert(walls.end(), ductFaces.begin(), ductFaces.end());
+            layers = growWallLayers(spec.layers, walls, fluidRegion.front());
+            rotatingVolumes = {layers.volume};
+        }
         gmsh::model::mesh::generate(3);
 
         // the elements, into the face-based mesh; nodes no tetrahedron uses (on the removed
@@ -312,10 +396,11 @@ Mesh makePropellerMesh(const PropellerMeshSpec& spec, PropellerMeshReport* repor
             }
             return all;
         };
-        const std::vector<std::size_t> rotatingTets = tetsOf(fluidRegion),
+        const std::vector<std::size_t> rotatingTets = tetsOf(rotatingVolumes),
                                        stationaryTets = tetsOf(fluidOuter);
         std::vector<Label> index(maxTag + 1, -1);
-        for (const auto* tets : {&rotatingTets, &stationaryTets})
+        for (const auto* tets : {&rotatingTets, &stationaryTets,
+                                 static_cast<const std::vector<std::size_t>*>(&layers.wallTags)})
             for (std::size_t t : *tets) index[t] = 0;
         std::vector<Vec3> points;
         for (std::size_t i = 0; i < nodeTags.size(); ++i)
@@ -323,6 +408,18 @@ Mesh makePropellerMesh(const PropellerMeshSpec& spec, PropellerMeshReport* repor
                 index[nodeTags[i]] = static_cast<Label>(points.size());
                 points.emplace_back(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]);
             }
+        // the layers between the wall and the top (Gmsh has neither's points in between)
+        const Label between = static_cast<Label>(points.size());
+        const std::size_t nWall = layers.wall.points.size();
+        for (int k = 1; k < spec.layers.count; ++k)
+            for (std::size_t i = 0; i < nWall; ++i)
+                points.push_back(layers.grown.points[(k - 1) * nWall + i]);
+        auto layerPointIndex = [&](Label i, int k) {
+            const auto u = static_cast<std::size_t>(i);
+            if (k == 0) return index[layers.wallTags[u]];
+            if (k == spec.layers.count) return index[layers.topTags[u]];
+            return between + static_cast<Label>((k - 1) * nWall + u);
+        };
         MeshBuilder b(std::move(points));
         auto isWall = [](const std::string& name) {
             return name == "blades" || name == "hub" || name == "duct";
@@ -340,6 +437,15 @@ Mesh makePropellerMesh(const PropellerMeshSpec& spec, PropellerMeshReport* repor
             return cells;
         };
         std::vector<Label> rotatingCells = addCells(rotatingTets);
+        for (const auto& t : layers.wall.triangles)
+            for (int k = 0; k < spec.layers.count; ++k) {
+                const Label prism[6] = {layerPointIndex(t[0], k),     layerPointIndex(t[1], k),
+                                        layerPointIndex(t[2], k),     layerPointIndex(t[0], k + 1),
+                                        layerPointIndex(t[1], k + 1), layerPointIndex(t[2], k + 1)};
+                rotatingCells.push_back(b.addCell(CellShape::prism, prism));
+                ++rep.prisms;
+            }
+        rep.thinnedPoints = layers.grown.thinned;
         std::vector<Label> stationaryCells = addCells(stationaryTets);
         for (const auto& [name, faces] : patches)
             for (int f : *faces) {

@@ -14,6 +14,7 @@
 
 #include "../Mesh.hpp"
 #include "../MeshSize.hpp"
+#include "PrismLayers.hpp"
 #include "PropellerCad.hpp"
 
 namespace freerun::mesh {
@@ -38,6 +39,8 @@ struct PropellerMeshSpec {
     /// rad: the propeller turned about +x in the mesh (blade 0 off +y by this angle), e.g.
     /// a 1/Z turn to check that the MRF result does not depend on where the blades sit
     double clocking = 0;
+    /// prism layers on the blades, hub and duct (PrismLayers.hpp); count 0: tetrahedra only
+    LayerSpec layers;
 };
 
 /// The defaults for `propeller`: a rotating region 0.1 D clear of the propeller (blades with
@@ -56,7 +59,10 @@ void validate(const PropellerMeshSpec& spec);
 /// size in the rotating region, of the far size outside it, and the layer from the walls'
 /// size to the region's (regular tetrahedra of edge h have the volume h^3 / (6 sqrt 2)),
 /// times 1.3 for the refinement where the walls curve (the case's coarse mesh: 61 207
-/// cells, estimated 56 816). For the memory and index checks before Gmsh runs.
+/// cells, estimated 56 816), and the layers' prisms on wall triangles of the blade size.
+/// For the memory and index checks before Gmsh runs. It misses where the refinement by
+/// curvature dominates: the small ducted thruster of test_propeller_mesh has 4x the wall
+/// triangles it assumes (126 266 cells with layers, estimated about 32 000).
 MeshSize propellerMeshSize(const PropellerMeshSpec& spec);
 
 struct PropellerMeshReport {
@@ -67,6 +73,8 @@ struct PropellerMeshReport {
     double hubArea = 0;        ///< m^2, wetted
     double ductArea = 0;       ///< m^2
     std::size_t triangles = 0; ///< on the walls
+    std::size_t prisms = 0;    ///< in the layers
+    int thinnedPoints = 0;     ///< wall points whose layers were thinned (PrismLayers.hpp)
 };
 
 /// Builds the mesh (Gmsh session of its own; see PropellerCad.hpp). Throws MeshError when

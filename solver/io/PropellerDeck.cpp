@@ -1,5 +1,6 @@
 #include "PropellerDeck.hpp"
 
+#include "mesh/generators/HullOfRevolution.hpp"
 #include "solver/io/Deck.hpp"
 
 #include <numbers>
@@ -150,6 +151,20 @@ std::vector<Field> propellerMeshFields() {
                     "Elements per 2 pi radius of curvature of the walls (0: no refinement by "
                     "curvature)."),
     });
+    const Schema layers = mapOf({
+        required("count", integer().ge(1).le(50), "Number of layers."),
+        optional("first_height", number("m").gt(0), "from target_yplus",
+                 "Height of the layer on the wall; give this or target_yplus."),
+        optional("target_yplus", number().gt(0), "first_height given",
+                 "y+ of the first layer's height, dimensionless: the height follows from a "
+                 "flat plate's skin friction (Schlichting) at Re = speed c(0.7 R) / "
+                 "fluid.kinematic_viscosity."),
+        optional("speed", number("m/s").gt(0), "needed with target_yplus only",
+                 "The blade section's speed through the water at 0.7 R for target_yplus, "
+                 "sqrt(V^2 + (0.7 pi n D)^2)."),
+        withDefault("growth_ratio", number().ge(1).le(3), "1.2",
+                    "Height of a layer over the one below it."),
+    });
     return {
         required("propeller", propellerSchema(),
                  "The propeller, as in a propeller deck (docs/propeller-deck-reference.md)."),
@@ -163,10 +178,13 @@ std::vector<Field> propellerMeshFields() {
                     "angle): a turn of 360/Z deg puts the blades where their neighbours were, "
                     "which must leave an MRF result unchanged but for the mesh."),
         section("sizes", sizes, "Element sizes (tetrahedra; docs/propellers.md, \"Meshing\")."),
+        optional("layers", layers, "no layers (tetrahedra on the walls)",
+                 "Prism layers on the blades, hub and duct (docs/propellers.md, \"Prism "
+                 "layers\"): the wall's triangles grown into the fluid along their normals."),
     };
 }
 
-mesh::PropellerMeshSpec readPropellerMesh(const DeckNode& n) {
+mesh::PropellerMeshSpec readPropellerMesh(const DeckNode& n, double kinematicViscosity) {
     const mesh::PropellerModel model = readPropellerModel(n["propeller"], n["cad"]);
     mesh::PropellerMeshSpec s = mesh::propellerMeshDefaults(model);
     auto take = [&](const char* block, const char* key, double& value) {
@@ -185,6 +203,31 @@ mesh::PropellerMeshSpec readPropellerMesh(const DeckNode& n) {
     take("sizes", "far", s.farSize);
     s.curvaturePoints = n["sizes"]["curvature_points"].number();
     s.clocking = n["clocking_deg"].number() * std::numbers::pi / 180;
+    if (n.has("layers")) {
+        const DeckNode L = n["layers"];
+        s.layers.count = L["count"].integer();
+        s.layers.growth = L["growth_ratio"].number();
+        const bool h = L.has("first_height"), y = L.has("target_yplus");
+        if (h == y)
+            throw L.error(h ? "both first_height and target_yplus"
+                            : "neither first_height nor target_yplus",
+                          "exactly one of first_height and target_yplus (with speed)");
+        if (y != L.has("speed"))
+            throw L.error(y ? "target_yplus without speed" : "speed without target_yplus",
+                          "speed (m/s) exactly with target_yplus");
+        if (h) {
+            s.layers.firstHeight = L["first_height"].number();
+        } else {
+            const double chord = mesh::bladeRowAt(model.blade, 0.7).cD * model.blade.diameter;
+            try {
+                s.layers.firstHeight = mesh::firstCellHeightForYPlus(
+                    L["target_yplus"].number(), L["speed"].number(), chord, kinematicViscosity);
+            } catch (const mesh::MeshError& e) {
+                throw L["target_yplus"].error(e.what(),
+                                              "a y+ target at a turbulent Reynolds number");
+            }
+        }
+    }
     try {
         mesh::validate(s);
     } catch (const mesh::MeshError& e) {
@@ -192,6 +235,7 @@ mesh::PropellerMeshSpec readPropellerMesh(const DeckNode& n) {
         const char* block = what.rfind("rotating region", 0) == 0 ? "rotating_region"
                             : what.rfind("domain", 0) == 0        ? "domain"
                             : what.rfind("sizes", 0) == 0         ? "sizes"
+                            : what.rfind("prism layers", 0) == 0  ? "layers"
                                                                   : nullptr;
         const DeckNode at = block && n.has(block) ? n[block] : n;
         throw at.error(what, "a rotating region that holds the propeller, inside the domain, "

@@ -28,8 +28,9 @@ std::vector<Field> propellerMeshFields();
 /// checked against the blades. Throws DeckError at the key to blame.
 mesh::PropellerModel readPropellerModel(const DeckNode& propeller, const DeckNode& cad);
 /// The propeller mesh of a validated `mesh` node of type propeller, defaults filled in and
-/// checked (mesh::validate). Throws DeckError at the key to blame.
-mesh::PropellerMeshSpec readPropellerMesh(const DeckNode& mesh);
+/// checked (mesh::validate); the kinematic viscosity (m^2/s) turns a y+ target of the layers
+/// into a height. Throws DeckError at the key to blame.
+mesh::PropellerMeshSpec readPropellerMesh(const DeckNode& mesh, double kinematicViscosity);
 
 /// The schema of a propeller deck (built once).
 const Schema& propellerDeckSchema();

@@ -109,6 +109,11 @@ mesh::AnnulusSpec annulusSpec(const DeckNode& m) {
     return s;
 }
 
+mesh::PropellerMeshSpec propellerSpec(const io::Deck& deck) {
+    return io::readPropellerMesh(deck.root()["mesh"],
+                                 deck.root()["fluid"]["kinematic_viscosity"].number());
+}
+
 std::unique_ptr<mesh::Mesh> makeMesh(const io::Deck& deck) {
     const DeckNode m = deck.root()["mesh"];
     const std::string type = m["type"].string();
@@ -168,7 +173,7 @@ std::unique_ptr<mesh::Mesh> makeMesh(const io::Deck& deck) {
         return std::make_unique<mesh::Mesh>(mesh::readGmshMsh(path, m["scale"].number(), types));
     }
     if (type == "propeller")
-        return std::make_unique<mesh::Mesh>(mesh::makePropellerMesh(io::readPropellerMesh(m)));
+        return std::make_unique<mesh::Mesh>(mesh::makePropellerMesh(propellerSpec(deck)));
     if (type == "plot3d") {
         mesh::Plot3dSpec s;
         s.scale = m["scale"].number();
@@ -203,7 +208,8 @@ struct PlannedMesh {
     std::string found;
 };
 
-std::optional<PlannedMesh> plannedMesh(const DeckNode& m) {
+std::optional<PlannedMesh> plannedMesh(const io::Deck& deck) {
+    const DeckNode m = deck.root()["mesh"];
     const std::string type = m["type"].string();
     if (type == "box") {
         const auto c = cells3(m["cells"]);
@@ -236,7 +242,7 @@ std::optional<PlannedMesh> plannedMesh(const DeckNode& m) {
                                std::to_string(s.cellsNormal) + ")"};
     }
     if (type == "propeller") {
-        const mesh::MeshSize size = mesh::propellerMeshSize(io::readPropellerMesh(m));
+        const mesh::MeshSize size = mesh::propellerMeshSize(propellerSpec(deck));
         return PlannedMesh{size, m.has("sizes") ? m["sizes"] : m["type"],
                            "sizes that make about " + mesh::formatCount(double(size.cells)) +
                                " tetrahedra"};
@@ -538,7 +544,7 @@ std::unique_ptr<mesh::Mesh> buildMesh(const io::Deck& deck, const mesh::Communic
     const char* key = type == "openfoam"                   ? "path"
                       : type == "gmsh" || type == "plot3d" ? "file"
                                                            : "type";
-    const auto planned = plannedMesh(n);
+    const auto planned = plannedMesh(deck);
     if (planned) {
         // memory first: what the user can act on, and what binds on any real machine
         requireMemory(planned->at, planned->found, double(planned->size.cells), 0, use, comm);

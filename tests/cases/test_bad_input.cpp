@@ -226,3 +226,22 @@ TEST(BadInput, VehiclePathTooLongForTheFileSystem) {
     EXPECT_NE(r.output.find("... (5000 characters)"), std::string::npos) << r.output;
     EXPECT_LT(r.output.size(), 1000u) << "the whole name repeated";
 }
+
+// mesh.layers of a propeller mesh: the first layer's height given twice, or a y+ target
+// without its speed, refused at the block before Gmsh runs (docs/propellers.md, "Prism
+// layers")
+TEST(BadInput, PropellerLayersNeedOneHeight) {
+    const std::string deck = slurp(caseDeck("open-water-b4-70"));
+    const std::string layers =
+        "layers: {count: 8, growth_ratio: 1.35, target_yplus: 60, speed: 21.43}";
+    ASSERT_NE(deck.find(layers), std::string::npos);
+    expectBadInput(
+        "layers_twice",
+        replace(deck, layers,
+                "layers: {count: 8, first_height: 1e-4, target_yplus: 60, speed: 21.43}"),
+        {"case.yaml:", "mesh.layers", "both first_height and target_yplus"});
+    expectBadInput("layers_no_speed", replace(deck, layers, "layers: {count: 8, target_yplus: 60}"),
+                   {"case.yaml:", "mesh.layers", "target_yplus without speed"});
+    expectBadInput("layers_count", replace(deck, layers, "layers: {count: 0, first_height: 1e-4}"),
+                   {"case.yaml:", "mesh.layers.count"});
+}

@@ -22,13 +22,15 @@ using freerun::testing::runFreerun;
 TEST(OpenWater, B470AtJ05MatchesTheBSeries) {
     const fs::path out = fs::path(FREERUN_BINARY_DIR) / "open_water_b4_70" / "j05";
     fs::remove_all(out);
-    // one thread: ctest runs two tests at once on two cores
-    const auto r = runFreerun("run " + caseDeck("open-water-b4-70") + " --threads 1 --set " +
+    // one thread: ctest runs two tests at once on two cores; 300 iterations (the loads settle
+    // to 0.1 % by 250 on the layered mesh; the deck runs 450)
+    const auto r = runFreerun("run " + caseDeck("open-water-b4-70") +
+                              " --threads 1 --set solver.max_iterations=300 --set " +
                               "output.directory=" + out.string());
     ASSERT_EQ(r.exitCode, 0) << r.output;
     const io::CsvTable f = io::readCsv(out / "forces.csv");
     ASSERT_GT(f.rows.size(), 100u);
-    // the mean of the last 50 iterations (the coarse mesh's loads wander by < 0.5 % there)
+    // the mean of the last 50 iterations (the loads wander by < 0.1 % there)
     auto mean = [&](const char* column) {
         double s = 0;
         for (std::size_t i = f.rows.size() - 50; i < f.rows.size(); ++i)

@@ -4,8 +4,8 @@
 // eta0 of the blades against the Wageningen B-series polynomials within the 5 % and
 // 8 % for J = 0.3-0.8, the J of the highest eta0 within 0.05; and the MRF invariance: the
 // propeller turned by 1/Z of a turn (and by half of that) in its zone changes KT by < 0.5 %.
-// About 25 min on 2 cores. Writes open_water.csv beside the runs, in the columns the actuator
-// disk's open_water_table reads (J, KT, KQ), and reads it back as the disk would.
+// About 50 min on 2 cores (the layered mesh). Writes open_water.csv beside the runs, in the columns
+// the actuator disk's open_water_table reads (J, KT, KQ), and reads it back as the disk would.
 #include "CaseTestSupport.hpp"
 
 #include "solver/sources/OpenWater.hpp"
@@ -63,7 +63,10 @@ TEST(OpenWaterFull, B470CurveMatchesTheBSeries) {
     fs::remove_all(out);
     const std::vector<double> js = {0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.85, 0.9};
     std::string values;
-    for (double J : js) {
+    // J = 0.9 runs apart: at the deck's relaxation (U 0.5, p 0.2) the layered mesh diverges
+    // in its first ten iterations there (at the hub's aft face); with 0.4 and 0.15 it runs
+    const std::vector<double> swept(js.begin(), js.end() - 1);
+    for (double J : swept) {
         char v[32];
         std::snprintf(v, sizeof v, "%s%.4f", values.empty() ? "" : ",", -J * n * D);
         values += v;
@@ -75,16 +78,29 @@ TEST(OpenWaterFull, B470CurveMatchesTheBSeries) {
     ASSERT_EQ(r.exitCode, 0) << r.output;
     // sweep.csv: one row per run, in the order of the values
     const io::CsvTable t = io::readCsv(out / "sweep.csv");
-    ASSERT_EQ(t.rows.size(), js.size());
+    ASSERT_EQ(t.rows.size(), swept.size());
     std::vector<Point> curve, series;
-    for (std::size_t i = 0; i < js.size(); ++i) {
+    for (std::size_t i = 0; i < swept.size(); ++i) {
         const auto& row = t.rows[i];
         EXPECT_NEAR(row[t.column("boundary.inlet.velocity.0")], -js[i] * n * D, 1e-9);
         curve.push_back({js[i], row[t.column("forces.blades.force.x")] / scale,
                          -row[t.column("forces.blades.moment.x")] / (scale * D)});
-        series.push_back({js[i], sources::bSeriesKT(js[i], 1.0, 0.70, 4),
-                          sources::bSeriesKQ(js[i], 1.0, 0.70, 4)});
     }
+    {
+        char v[32];
+        std::snprintf(v, sizeof v, "%.4f", -js.back() * n * D);
+        const fs::path last = out / "J=0.9";
+        const auto r9 =
+            runFreerun("run " + caseDeck("open-water-b4-70") +
+                       " --threads 2 --set solver.relaxation.U=0.4 --set "
+                       "solver.relaxation.p=0.15 --set boundary.inlet.velocity.0=" +
+                       v + " --set initial.U.0=" + v + " --set output.directory=" + last.string());
+        ASSERT_EQ(r9.exitCode, 0) << r9.output;
+        curve.push_back(pointOf(last / "summary.json", js.back()));
+    }
+    for (double J : js)
+        series.push_back(
+            {J, sources::bSeriesKT(J, 1.0, 0.70, 4), sources::bSeriesKQ(J, 1.0, 0.70, 4)});
     // the curve as the actuator disk's open_water_table reads it (columns J, KT, KQ)
     std::ofstream csv(out / "open_water.csv");
     csv.precision(8);
