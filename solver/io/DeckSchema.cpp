@@ -2,6 +2,7 @@
 #include "solver/io/PropellerDeck.hpp"
 
 #include "solver/io/Deck.hpp"
+#include "solver/io/FirstCellHeight.hpp"
 #include "solver/motion/BodyQuantity.hpp"
 
 #include <array>
@@ -210,18 +211,7 @@ void checkHullIfHull(const DeckNode& mesh) {
     if (profile != "myring" && !mesh["myring"].isDefault())
         throw mesh["myring"].error("Myring parameters with profile " + profile,
                                    "mesh.myring only with profile myring");
-    const bool h = mesh.has("first_cell_height"), y = mesh.has("target_yplus");
-    if (h == y)
-        throw mesh["profile"].error(h ? "both first_cell_height and target_yplus"
-                                      : "neither first_cell_height nor target_yplus",
-                                    "exactly one of mesh.first_cell_height and "
-                                    "mesh.target_yplus (with mesh.speed)");
-    if (y && !mesh.has("speed"))
-        throw mesh["target_yplus"].error("target_yplus without mesh.speed",
-                                         "mesh.speed (m/s) for the Reynolds number");
-    if (!y && mesh.has("speed"))
-        throw mesh["speed"].error("speed without target_yplus",
-                                  "mesh.speed only with mesh.target_yplus");
+    checkFirstCellHeightChoice(mesh, mesh["profile"], "first_cell_height", "mesh.");
 }
 
 // The annulus's outer wall lies outside its inner wall.
@@ -349,6 +339,9 @@ void checkHydrostaticHasFreeSurface(const DeckNode& root) {
 // ---- the table ----
 
 Schema makeDeckSchema() {
+    const FirstCellHeightFields hullHeight =
+        firstCellHeightFields("first_cell_height", "Wall-normal height of the first cell, m",
+                              "length", "Flow speed for target_yplus, m/s.");
     const Schema mesh = variantOf({
         {"box",
          "Structured box of hexahedra, optionally graded and perturbed.",
@@ -521,14 +514,9 @@ Schema makeDeckSchema() {
              withDefault("cells_along", integer().ge(8), "64",
                          "Cells along the hull between the nose and tail caps."),
              withDefault("cells_normal", integer().ge(4), "40", "Cells from the wall outwards."),
-             optional("first_cell_height", number("m").gt(0), "from target_yplus",
-                      "Wall-normal height of the first cell, m; give this or target_yplus."),
-             optional("target_yplus", number().gt(0), "first_cell_height given",
-                      "y+ of the first cell, dimensionless: the height follows from a flat "
-                      "plate's skin friction (Schlichting) at Re = speed length / "
-                      "fluid.kinematic_viscosity."),
-             optional("speed", number("m/s").gt(0), "needed with target_yplus only",
-                      "Flow speed for target_yplus, m/s."),
+             hullHeight.height,
+             hullHeight.targetYPlus,
+             hullHeight.speed,
              withDefault("growth_ratio", number().ge(1).le(3), "1.2",
                          "Wall-normal ratio of consecutive cell heights over the inner half "
                          "of the layers, dimensionless (the outer half grows to reach the far "

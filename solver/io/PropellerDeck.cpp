@@ -2,6 +2,7 @@
 
 #include "mesh/generators/HullOfRevolution.hpp"
 #include "solver/io/Deck.hpp"
+#include "solver/io/FirstCellHeight.hpp"
 
 #include <numbers>
 
@@ -151,17 +152,15 @@ std::vector<Field> propellerMeshFields() {
                     "Elements per 2 pi radius of curvature of the walls (0: no refinement by "
                     "curvature)."),
     });
+    const FirstCellHeightFields height = firstCellHeightFields(
+        "first_height", "Height of the first layer on the wall, m", "c(0.7 R)",
+        "The blade section's speed through the water at 0.7 R for target_yplus, m/s: "
+        "sqrt(V^2 + (0.7 pi n D)^2).");
     const Schema layers = mapOf({
         required("count", integer().ge(1).le(50), "Number of layers."),
-        optional("first_height", number("m").gt(0), "from target_yplus",
-                 "Height of the layer on the wall; give this or target_yplus."),
-        optional("target_yplus", number().gt(0), "first_height given",
-                 "y+ of the first layer's height, dimensionless: the height follows from a "
-                 "flat plate's skin friction (Schlichting) at Re = speed c(0.7 R) / "
-                 "fluid.kinematic_viscosity."),
-        optional("speed", number("m/s").gt(0), "needed with target_yplus only",
-                 "The blade section's speed through the water at 0.7 R for target_yplus, "
-                 "sqrt(V^2 + (0.7 pi n D)^2)."),
+        height.height,
+        height.targetYPlus,
+        height.speed,
         withDefault("growth_ratio", number().ge(1).le(3), "1.2",
                     "Height of a layer over the one below it."),
     });
@@ -207,15 +206,8 @@ mesh::PropellerMeshSpec readPropellerMesh(const DeckNode& n, double kinematicVis
         const DeckNode L = n["layers"];
         s.layers.count = L["count"].integer();
         s.layers.growth = L["growth_ratio"].number();
-        const bool h = L.has("first_height"), y = L.has("target_yplus");
-        if (h == y)
-            throw L.error(h ? "both first_height and target_yplus"
-                            : "neither first_height nor target_yplus",
-                          "exactly one of first_height and target_yplus (with speed)");
-        if (y != L.has("speed"))
-            throw L.error(y ? "target_yplus without speed" : "speed without target_yplus",
-                          "speed (m/s) exactly with target_yplus");
-        if (h) {
+        checkFirstCellHeightChoice(L, L, "first_height", "mesh.layers.");
+        if (L.has("first_height")) {
             s.layers.firstHeight = L["first_height"].number();
         } else {
             const double chord = mesh::bladeRowAt(model.blade, 0.7).cD * model.blade.diameter;

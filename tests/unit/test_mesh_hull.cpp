@@ -448,7 +448,7 @@ TEST(HullDeck, KeysMustFitTheProfile) {
     expectDeckError("profile: suboff", "neither first_cell_height nor target_yplus");
     expectDeckError("profile: suboff, first_cell_height: 1e-4, target_yplus: 1",
                     "both first_cell_height and target_yplus");
-    expectDeckError("profile: suboff, target_yplus: 1", "target_yplus without mesh.speed");
+    expectDeckError("profile: suboff, target_yplus: 1", "target_yplus without speed");
     expectDeckError("profile: suboff, cells_around: 30, first_cell_height: 1e-4",
                     "a multiple of 4");
 }

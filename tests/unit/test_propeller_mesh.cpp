@@ -5,6 +5,7 @@
 // enough for the solver, and bad specs are refused with the value named
 // (docs/propellers.md, "Meshing").
 #include "../TestFiles.hpp"
+#include "PropellerMeshSpecs.hpp"
 #include "mesh/Quality.hpp"
 #include "mesh/generators/PropellerMesh.hpp"
 
@@ -16,24 +17,10 @@
 #include <numbers>
 
 using namespace freerun::mesh;
+using freerun::testing::specOf;
+using freerun::testing::thrusterSpec;
 
 namespace {
-
-/// The default spec for `m` with the domain (diameter, upstream, downstream) and the sizes
-/// (blade, edge, region, far; m) given.
-PropellerMeshSpec specOf(const PropellerModel& m, std::array<double, 3> domain,
-                         std::array<double, 4> sizes, double curvaturePoints) {
-    PropellerMeshSpec s = propellerMeshDefaults(m);
-    s.domainDiameter = domain[0];
-    s.upstream = domain[1];
-    s.downstream = domain[2];
-    s.bladeSize = sizes[0];
-    s.edgeSize = sizes[1];
-    s.regionSize = sizes[2];
-    s.farSize = sizes[3];
-    s.curvaturePoints = curvaturePoints;
-    return s;
-}
 
 PropellerMeshSpec coarseB470() {
     PropellerModel m;
@@ -147,15 +134,8 @@ TEST(PropellerMesh, RefusesBadSpecs) {
 // the largest thickness), and its trailing edge closed for meshing (the open NACA edge's
 // thin face made slivers: 110 faces above 70 deg on a ducted mesh of 148 k cells).
 TEST(PropellerMesh, DuctedThrusterHasItsDuctUpstreamAndClosed) {
-    PropellerModel m;
-    m.blade = bSeriesBlade(0.076, 3, 1.0, 0.65, 0.18);
-    m.hub.forward = 0.016;
-    m.hub.aft = 0.02;
-    const double L = 0.038, innerRadius = 0.040;
-    m.duct = DuctSpec{2 * innerRadius, L, 0.12, 0.0};
-    m.sections = 9;
-    m.chordPoints = 12;
-    const PropellerMeshSpec s = specOf(m, {0.3, 0.15, 0.3}, {0.004, 0.0012, 0.008, 0.04}, 4);
+    const PropellerMeshSpec s = thrusterSpec(9, 12);
+    const double L = s.propeller.duct->length, innerRadius = 0.5 * s.propeller.duct->innerDiameter;
     PropellerMeshReport r;
     const Mesh mesh = makePropellerMesh(s, &r);
     const int d = mesh.patchIndex("duct");
@@ -193,45 +173,4 @@ TEST(PropellerMesh, DuctedThrusterHasItsDuctUpstreamAndClosed) {
     EXPECT_LT(teHigh - teLow, 1e-6) << "the trailing edge is open";
     const QualityReport q = assessQuality(mesh);
     EXPECT_TRUE(q.ok()) << formatQualityReport(q);
-}
-
-// Prism layers (mesh/generators/PrismLayers) on the thruster's blades, hub and duct: every
-// wall triangle under a stack of `count` prisms in the rotating zone, the first layer's
-// height where the wall is smooth (twice the distance of the wall cell's centre from its
-// face: the median over the blades), the tetrahedra above filling the rest, the mesh valid.
-TEST(PropellerMesh, PrismLayersOnTheWalls) {
-    PropellerModel m;
-    m.blade = bSeriesBlade(0.076, 3, 1.0, 0.65, 0.18);
-    m.hub.forward = 0.016;
-    m.hub.aft = 0.02;
-    m.duct = DuctSpec{0.080, 0.038, 0.12, 0.0};
-    // as the case: at 9 x 12 the trailing edge is faceted so that some of its points see no
-    // direction out of all their faces (refused, docs/propellers.md)
-    m.sections = 13;
-    m.chordPoints = 16;
-    PropellerMeshSpec s = specOf(m, {0.3, 0.15, 0.3}, {0.004, 0.0012, 0.008, 0.04}, 4);
-    const double h1 = 2e-5;
-    s.layers = LayerSpec{5, h1, 1.3};
-    PropellerMeshReport r;
-    const Mesh mesh = makePropellerMesh(s, &r);
-    EXPECT_EQ(r.prisms, 5 * r.triangles);
-    std::vector<double> heights;
-    const Patch& blades = mesh.patches[static_cast<std::size_t>(mesh.patchIndex("blades"))];
-    for (Label f = blades.start; f < blades.start + blades.size; ++f) {
-        const Vec3 n = mesh.Sf[f] / mesh.magSf[f];
-        heights.push_back(2 * std::abs((mesh.C[mesh.owner[f]] - mesh.Cf[f]).dot(n)));
-    }
-    std::nth_element(heights.begin(), heights.begin() + heights.size() / 2, heights.end());
-    const double median = heights[heights.size() / 2];
-    Label inZone = 0;
-    for (const auto& z : mesh.zones)
-        if (z.name == "rotating") inZone = static_cast<Label>(z.cells.size());
-    const QualityReport q = assessQuality(mesh);
-    std::printf("%d cells, %zu prisms on %zu wall triangles, %d points thinned, first layer "
-                "(median on the blades) %.4g m, max non-orthogonality %.2f deg\n",
-                mesh.nCells, r.prisms, r.triangles, r.thinnedPoints, median, q.maxNonOrthogonality);
-    EXPECT_NEAR(median / h1, 1, 0.05);
-    EXPECT_GT(inZone, static_cast<Label>(r.prisms)); // the prisms and the tetrahedra above
-    EXPECT_TRUE(q.ok()) << formatQualityReport(q);
-    EXPECT_LT(r.thinnedPoints, static_cast<int>(r.triangles / 4));
 }
