@@ -6,7 +6,7 @@
 #   freerun run cases/open-water-b4-70/case.yaml
 # KT = T / (rho n^2 D^4), KQ = Q / (rho n^2 D^5) with rho n^2 D^4 = 5630.5 N: the force
 # group `blades` gives T = Fx and Q = -Mx (the water turns the propeller backwards).
-# This is the coarse mesh (about 55 000 tetrahedra and 57 500 prisms in 8 layers on the
+# This is the coarse mesh (about 55 800 tetrahedra and 54 400 prisms in 8 layers on the
 # walls); README.md has what it gives, beside the B-series polynomials and OpenFOAM.
 case: open-water-b4-70
 mesh:
@@ -16,10 +16,12 @@ mesh:
     blades: 4
     hub_ratio: 0.167
     hub: {forward: 0.05, aft: 0.06}    # m from the propeller plane
-    blade: {type: bseries, pitch_ratio: 1.0, area_ratio: 0.70}
-  cad: {sections: 13, chord_points: 16}
+    # the series' own sections (flat face, parabolic back outside 0.6 R, sharp edges): the
+    # NACA 66 / a = 0.8 equivalent gave KT +7.6 % at J = 0.8 (README.md)
+    blade: {type: bseries, pitch_ratio: 1.0, area_ratio: 0.70, section_form: series}
+  cad: {sections: 13, chord_points: 24}
   domain: {diameter: 1.25, upstream: 1.0, downstream: 2.0}            # m: 5 D, 4 D, 8 D
-  sizes: {blade: 0.01, edge: 0.0025, region: 0.02, far: 0.12, curvature_points: 6}   # m
+  sizes: {blade: 0.006, edge: 0.0025, region: 0.02, far: 0.12, curvature_points: 6}   # m
   # prisms on the blades and hub: the first layer at y+ 60 on a flat plate at the section's
   # speed at 0.7 R, sqrt(4.75^2 + (0.7 pi 38 0.25)^2) = 21.43 m/s (6.8e-5 m)
   layers: {count: 8, growth_ratio: 1.35, target_yplus: 60, speed: 21.43}

@@ -12,6 +12,7 @@ propeller:
     type: bseries
     pitch_ratio: 1.0
     area_ratio: 0.70
+    section_form: series  # the series' own ordinates (docs/propellers.md)
 cad:
   sections: 17
   chord_points: 24

@@ -3,7 +3,9 @@
 #include "MessageText.hpp"
 #include "MonotoneCubic.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <numbers>
 #include <string>
 
@@ -148,8 +150,7 @@ BladeSections bladeSections(const BladeSpec& spec, int sections, int chordPoints
         const double phi = std::atan(row.PD * spec.diameter / (2 * pi * r));
         const double skew = row.skewDeg * pi / 180;
         const double thetaM = -skew, xM = -row.rakeD * spec.diameter - r * skew * std::tan(phi);
-        const SectionOutline o =
-            sectionOutline(spec.thickness, spec.meanLine, row.tc, row.fc, chordPoints);
+        const SectionOutline o = bladeSectionOutline(spec, row, chordPoints);
         auto place = [&](double u, double y) {
             const double s = (0.5 - u) * c;
             const double dxi = s * std::cos(phi) - y * c * std::sin(phi);
@@ -274,7 +275,41 @@ double equivalentCamber(double rR, double thickest, double tc) {
         zeroLiftAngle([](double x) { return camber(MeanLine::a08, x, 1.0); });
     return tc * zetaB / zetaA08;
 }
+
+/// The series' section at r/R = rR, largest thickness t/c = tc, `thickest` the chord fraction
+/// of its largest thickness (tables 2 and 3 of Oosterveld & van Oossanen, linear in r/R).
+SectionOutline ownSection(double rR, double tc, double thickest, int nPoints) {
+    if (nPoints < 4) fail("blade section: at least 4 chordwise intervals");
+    std::size_t row = 0;
+    while (row + 2 < std::size(kVR) && kVR[row + 1] < rR) ++row;
+    const double w = std::clamp((rR - kVR[row]) / (kVR[row + 1] - kVR[row]), 0.0, 1.0);
+    const std::vector<double> P(std::begin(kP), std::end(kP));
+    std::vector<double> v1(20), v2(20);
+    for (int j = 0; j < 20; ++j) {
+        v1[j] = (1 - w) * kV1[row][j] + w * kV1[row + 1][j];
+        v2[j] = (1 - w) * kV2[row][j] + w * kV2[row + 1][j];
+    }
+    SectionOutline s;
+    for (int i = 0; i <= nPoints; ++i) {
+        const double x = 0.5 * (1 - std::cos(pi * i / nPoints));
+        const double p = x <= thickest ? 1 - x / thickest : -(x - thickest) / (1 - thickest);
+        const double face = tc * monotoneCubic(P, v1, p);
+        s.x.push_back(x);
+        s.face.push_back(face);
+        s.back.push_back(face + tc * monotoneCubic(P, v2, p));
+    }
+    return s;
+}
 } // namespace bseries
+
+SectionOutline bladeSectionOutline(const BladeSpec& spec, const BladeRow& row, int chordPoints) {
+    if (!spec.seriesOrdinates)
+        return sectionOutline(spec.thickness, spec.meanLine, row.tc, row.fc, chordPoints);
+    const std::vector<double>& thickest =
+        spec.blades == 3 ? bseries::thickest3 : bseries::thickest4;
+    const std::vector<double> rR(bseries::rR.begin(), bseries::rR.end() - 1);
+    return bseries::ownSection(row.rR, row.tc, monotoneCubic(rR, thickest, row.rR), chordPoints);
+}
 
 BladeSpec bSeriesBlade(double diameter, int blades, double pitchRatio, double areaRatio,
                        double hubRatio) {

@@ -47,6 +47,10 @@ struct BladeSpec {
     std::vector<BladeRow> rows; ///< r/R increasing from at most the hub ratio to at most 1
     ThicknessForm thickness = ThicknessForm::naca66;
     MeanLine meanLine = MeanLine::a08;
+    /// A Wageningen B-series blade lofted through the series' own section ordinates (V1, V2:
+    /// flat face and parabolic back outside 0.6 R, sharp edges) instead of `thickness` on
+    /// `meanLine` with the equivalent camber f/c (bSeriesBlade).
+    bool seriesOrdinates = false;
 };
 
 /// A blade table row that cannot be used: `row` is its 0-based index, so a deck reader can
@@ -87,6 +91,13 @@ double expandedAreaRatio(const BladeSpec& spec);
 /// outside the series: Z in 2..7, P/D in 0.5..1.4, AE/A0 in 0.3..1.05, hub ratio 0.1..0.3.
 BladeSpec bSeriesBlade(double diameter, int blades, double pitchRatio, double areaRatio,
                        double hubRatio);
+
+/// The section of `spec` at `row` (its r/R, t/c, f/c) with `chordPoints` + 1 stations: the
+/// B-series' own ordinates when spec.seriesOrdinates (the face V1 t and the back (V1 + V2) t
+/// above the pitch line, interpolated linearly in r/R between the series' radii and by a
+/// monotone cubic along the chord), otherwise sectionOutline of its thickness form and mean
+/// line.
+SectionOutline bladeSectionOutline(const BladeSpec& spec, const BladeRow& row, int chordPoints);
 
 /// The sections of one blade (blade 0) from just inside the hub (0.9 of its radius) to the
 /// tip (the last row, less 0.5 % of R when the table closes at the tip), at `sections`

@@ -26,9 +26,7 @@ double bladeVolume(const BladeSpec& spec, const BladeSections& s, int chordPoint
     auto area = [&](double r) {
         const BladeRow row = bladeRowAt(spec, r / R);
         const double c = row.cD * spec.diameter;
-        return sectionArea(
-                   sectionOutline(spec.thickness, spec.meanLine, row.tc, row.fc, chordPoints)) *
-               c * c;
+        return sectionArea(bladeSectionOutline(spec, row, chordPoints)) * c * c;
     };
     std::vector<double> r{rh};
     for (double x : s.radius)

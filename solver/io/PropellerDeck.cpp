@@ -58,6 +58,7 @@ mesh::PropellerModel readModel(const DeckNode& p) {
         try {
             m.blade = mesh::bSeriesBlade(D, Z, blade["pitch_ratio"].number(),
                                          blade["area_ratio"].number(), hubRatio);
+            m.blade.seriesOrdinates = blade["section_form"].string() == "series";
         } catch (const mesh::MeshError& e) {
             throw blade.error(found(e), "a propeller inside the B-series (docs/propellers.md)");
         }
@@ -243,11 +244,16 @@ Schema propellerSchema() {
     });
     const Schema blade = variantOf({
         {"bseries",
-         "A Wageningen B-series blade from its table of dimensions (Kuiper 1992): NACA 66 "
-         "(TMB modified) sections on the a = 0.8 mean line, rake 15 deg, the series' skew, "
-         "and for 4 blades its pitch reduced towards the root (docs/propellers.md).",
+         "A Wageningen B-series blade from its table of dimensions (Kuiper 1992): rake 15 "
+         "deg, the series' skew, for 4 blades its pitch reduced towards the root, and "
+         "sections by `section_form` (docs/propellers.md).",
          {required("pitch_ratio", number().ge(0.5).le(1.4), "P/D at 0.7 R and outside."),
-          required("area_ratio", number().ge(0.3).le(1.05), "Expanded area ratio AE/A0.")}},
+          required("area_ratio", number().ge(0.3).le(1.05), "Expanded area ratio AE/A0."),
+          withDefault("section_form", oneOf({"naca66_a08", "series"}), "naca66_a08",
+                      "The sections: naca66_a08, NACA 66 thickness on the a = 0.8 mean line with "
+                      "the camber of the series' zero-lift angle; series, the series' own "
+                      "ordinates (Oosterveld & van Oossanen 1975, tables 2-3: flat face and "
+                      "parabolic back outside 0.6 R, sharp leading and trailing edges).")}},
         {"table", "A blade from a radial table, the way propeller drawings give it.",
          bladeTableFields()},
     });

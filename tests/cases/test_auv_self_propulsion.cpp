@@ -36,8 +36,8 @@ double interpolate(const freerun::io::CsvTable& t, const std::string& column, do
 // Two self-propulsion runs on the coarse mesh, one with the B4-70 polynomials and one with
 // the computed table: the table's run must report the table's KT and KQ at its J, and
 // settle at the rate that the table gives for the polynomial run's inflow speed and thrust
-// (solve n^2 rho D^4 KT(V_A / (n D)) = T): the computed KT is about 3 % above the polynomial's
-// near J = 0.8, which lowers the rate by 1.4 %, so a tolerance of 0.1 % tells the two
+// (solve n^2 rho D^4 KT(V_A / (n D)) = T): the computed KT is about 1 % above the polynomial's
+// near J = 0.78, which lowers the rate by 0.5 %, so a tolerance of 0.1 % tells the two
 // curves apart while leaving room for the hull's small response to the changed rate.
 TEST(AuvSelfPropulsion, ComputedPropellerCurveDrivesTheDisk) {
     using namespace freerun::testing;

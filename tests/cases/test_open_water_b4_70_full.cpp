@@ -64,7 +64,7 @@ TEST(OpenWaterFull, B470CurveMatchesTheBSeries) {
     const std::vector<double> js = {0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.85, 0.9};
     std::string values;
     // J = 0.9 runs apart: at the deck's relaxation (U 0.5, p 0.2) the layered mesh diverges
-    // in its first ten iterations there (at the hub's aft face); with 0.4 and 0.15 it runs
+    // in its first iterations there (at a flat end of the hub); with 0.4 and 0.15 it runs
     const std::vector<double> swept(js.begin(), js.end() - 1);
     for (double J : swept) {
         char v[32];
@@ -130,6 +130,9 @@ TEST(OpenWaterFull, B470CurveMatchesTheBSeries) {
     EXPECT_NEAR(jc, jb, 0.05);
 }
 
+// On the rotating region refined from the deck's 0.02 m to 0.01 m (192 219 cells): on the
+// deck's mesh the 1/Z turn moved KT by +0.58 %, as much as two meshes of the same blades
+// differ there, and by -0.15 % on this one (docs/propellers.md, "MRF invariance").
 TEST(OpenWaterFull, TurningTheZoneByOneBladeKeepsKT) {
     const fs::path base = fs::path(FREERUN_BINARY_DIR) / "open_water_b4_70_full";
     double kt[3] = {0, 0, 0};
@@ -139,8 +142,8 @@ TEST(OpenWaterFull, TurningTheZoneByOneBladeKeepsKT) {
         fs::remove_all(dir);
         const auto r =
             runFreerun("run " + caseDeck("open-water-b4-70") +
-                       " --threads 2 --set mesh.clocking_deg=" + std::to_string(turns[i]) +
-                       " --set output.directory=" + dir.string());
+                       " --threads 2 --set mesh.sizes.region=0.01 --set mesh.clocking_deg=" +
+                       std::to_string(turns[i]) + " --set output.directory=" + dir.string());
         ASSERT_EQ(r.exitCode, 0) << r.output;
         kt[i] = pointOf(dir / "summary.json", 0.5).KT;
     }

@@ -647,12 +647,13 @@ def main():
             folder = os.path.join(work, "m%06d" % i)
             os.makedirs(folder)
             args, deck = lay_out(target, data, folder)
-            # a propeller mesh is built by Gmsh from its CAD model (about 30 s for the
-            # open-water case), which a check does too
+            # a propeller mesh is built by Gmsh from its CAD model, which a check does too:
+            # about 60 s for the open-water case alone, and up to three times that beside
+            # the other fuzz job and another test (ctest -j 2)
             slow = target.kind == "flow" and re.search(rb"(?m)^  type: propeller\b", target.text)
             try:
                 outcome, out, elapsed = run_one(a.freerun, args, folder,
-                                                a.timeout * (8 if slow else 1), a.memory_mb)
+                                                a.timeout * (25 if slow else 1), a.memory_mb)
             except OSError as e:  # the harness, not freerun: still a bad outcome, shown
                 outcome, out, elapsed = "harness error", str(e).encode(), 0.0
             return i, target, steps, args, folder, outcome, out, elapsed

@@ -156,3 +156,33 @@ TEST(BladeSection, ZeroLiftAngleIsThinAerofoilTheory) {
     EXPECT_NEAR(zeroLiftAngle([&](double x) { return camber(MeanLine::a08, x, f); }),
                 aL0 / 0.0679434 * f, 2e-3 * 1.9469 * f);
 }
+
+// The B-series' own sections (Oosterveld & van Oossanen 1975, tables 2-3; spec
+// seriesOrdinates): outside 0.6 R the face is flat on the pitch line and the back the
+// parabola 1 - P^2 of the largest thickness t, so the section's area is 2/3 t c (the
+// trapezoidal sum over 48 cosine-spaced intervals: within 0.2 %) and the back is t at the
+// table's position of the largest thickness; inside, the face is raised at the edges by the
+// table's V1 t (0.2181 t at the leading edge of r/R = 0.4), and between the table's radii
+// the ordinates are linear in r/R (V1 at the leading edge of r/R = 0.45 halfway between
+// 0.2181 and 0.1278).
+TEST(PropellerBlade, BSeriesOwnSectionsFollowTheSeriesOrdinates) {
+    BladeSpec b = bSeriesBlade(0.25, 4, 1.0, 0.70, 0.167);
+    b.seriesOrdinates = true;
+    BladeRow row = bladeRowAt(b, 0.95);
+    const SectionOutline tip = bladeSectionOutline(b, row, 48);
+    EXPECT_NEAR(sectionArea(tip) / (2.0 / 3.0 * row.tc), 1, 2e-3);
+    double backMax = 0, xMax = 0;
+    for (std::size_t i = 0; i < tip.x.size(); ++i) {
+        EXPECT_NEAR(tip.face[i], 0, 1e-12);
+        if (tip.back[i] > backMax) backMax = tip.back[i], xMax = tip.x[i];
+    }
+    EXPECT_NEAR(backMax / row.tc, 1, 2e-3);
+    EXPECT_NEAR(xMax, 0.5, 0.04);            // 0.5 at 0.9 R and outside; stations 0.033 apart there
+    EXPECT_NEAR(tip.back.front(), 0, 1e-12); // sharp edges: no thickness at either end
+    EXPECT_NEAR(tip.back.back() - tip.face.back(), 0, 1e-12);
+    row = bladeRowAt(b, 0.4);
+    EXPECT_NEAR(bladeSectionOutline(b, row, 48).face.front() / row.tc, 0.2181, 1e-12);
+    row = bladeRowAt(b, 0.45);
+    EXPECT_NEAR(bladeSectionOutline(b, row, 48).face.front() / row.tc, 0.5 * (0.2181 + 0.1278),
+                1e-12);
+}
