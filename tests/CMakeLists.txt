@@ -35,6 +35,12 @@ function(freerun_add_tests dir label)
     # as root, Open MPI refuses to start without these (docs/architecture.md, "Dependencies")
     set_tests_properties(${name} PROPERTIES LABELS "${labels}" ENVIRONMENT
       "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+    # a test of several ranks takes two processors, so `ctest -j 2` runs nothing beside it:
+    # three ranks and another test on two cores wait for each other at every collective
+    # (a Taylor-Couette run on 3 ranks took 30 s so, against 1 s on one rank)
+    if("mpi" IN_LIST labels)
+      set_tests_properties(${name} PROPERTIES PROCESSORS 2)
+    endif()
   endforeach()
 endfunction()
 

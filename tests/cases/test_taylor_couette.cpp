@@ -66,9 +66,11 @@ Solution solve(const std::string& deck, int around, int radial, double frameOmeg
     return out;
 }
 
+// 32 x 8 to 128 x 32: the orders are 2.00 from the coarsest pair on (a 256 x 64 grid, which
+// the test ran before, took 1870 iterations and 90 % of its time to give 2.00 again)
 std::array<Solution, 3> threeGrids(const std::string& deck, double frameOmega = 0) {
-    return {solve(deck, 64, 16, frameOmega), solve(deck, 128, 32, frameOmega),
-            solve(deck, 256, 64, frameOmega)};
+    return {solve(deck, 32, 8, frameOmega), solve(deck, 64, 16, frameOmega),
+            solve(deck, 128, 32, frameOmega)};
 }
 
 void expectConverges(const std::string& what, const std::array<Solution, 3>& g) {

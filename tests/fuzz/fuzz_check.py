@@ -89,12 +89,14 @@ class Target:
     def __init__(self, kind, path, name, deck=None, deck_name="case.yaml", others=None):
         self.kind, self.path, self.name = kind, path, name
         self.deck, self.deck_name, self.others = deck, deck_name, others or {}
+        self.coarse = False  # a coarse copy of a propeller-mesh deck (COARSE)
         with open(path, "rb") as f:
             self.text = f.read()
 
     def label(self):
-        return os.path.relpath(self.path, SOURCE) if self.path.startswith(SOURCE) else \
+        name = os.path.relpath(self.path, SOURCE) if self.path.startswith(SOURCE) else \
             self.kind + ":" + self.name
+        return name + (" (coarse copy)" if self.coarse else "")
 
 
 def absolute_references(text, deck_dir):
@@ -109,6 +111,33 @@ def absolute_references(text, deck_dir):
                 line = m.group(1) + os.path.abspath(ref).encode() + m.group(3)
         out.append(line)
     return b"\n".join(out)
+
+
+# Propeller-mesh decks are fuzzed as coarse copies: a check builds the mesh (CAD booleans in
+# OpenCASCADE, Gmsh, prism layers), about 60 s for the open-water case as it is and 5 s with
+# these lines, so the mutants that stay valid do not take most of the fuzzing's time. The
+# keys and their checks are the same; only the sizes differ (each copy still gives exit 0).
+COARSE = {
+    os.path.join("cases", "open-water-b4-70", "case.yaml"): [
+        (rb"(?m)^  cad: .*$", b"  cad: {sections: 5, chord_points: 10}"),
+        (rb"(?m)^  sizes: .*$",
+         b"  sizes: {blade: 0.02, edge: 0.01, region: 0.06, far: 0.4, curvature_points: 6}"),
+        (rb"(?m)^(  layers: \{count: )\d+", rb"\g<1>2")],
+    os.path.join("cases", "thruster-bollard", "case.yaml"): [
+        (rb"(?m)^  cad: .*$", b"  cad: {sections: 5, chord_points: 10}"),
+        (rb"(?m)^  sizes: .*$",
+         b"  sizes: {blade: 0.006, edge: 0.002, region: 0.015, far: 0.1, curvature_points: 6}")],
+}
+
+
+def coarse_copy(text, path):
+    """The deck with COARSE's lines for it (each must match once), else as it is."""
+    for pattern, line in COARSE.get(os.path.relpath(path, SOURCE), []):
+        text, n = re.subn(pattern, line, text)
+        if n != 1:
+            raise SystemExit("fuzz: %s: %r matched %d times (COARSE is out of date)" % (
+                path, pattern, n))
+    return text
 
 
 def deck_kind(text):
@@ -210,6 +239,8 @@ def find_targets(freerun, work):
         t = Target("flow", d, os.path.basename(d))
         t.kind = deck_kind(t.text)
         t.text = absolute_references(t.text, os.path.dirname(d))
+        t.coarse = t.text != coarse_copy(t.text, d)
+        t.text = coarse_copy(t.text, d)
         targets.append(t)
         if t.kind == "manoeuvre":
             manoeuvre_decks.append(t)
@@ -648,8 +679,8 @@ def main():
             os.makedirs(folder)
             args, deck = lay_out(target, data, folder)
             # a propeller mesh is built by Gmsh from its CAD model, which a check does too:
-            # about 60 s for the open-water case alone, and up to three times that beside
-            # the other fuzz job and another test (ctest -j 2)
+            # about 5 s for the coarse copies (COARSE) alone, more for a mutant with finer
+            # sizes, and up to three times that beside the other fuzz job and another test
             slow = target.kind == "flow" and re.search(rb"(?m)^  type: propeller\b", target.text)
             try:
                 outcome, out, elapsed = run_one(a.freerun, args, folder,
