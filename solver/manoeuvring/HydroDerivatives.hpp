@@ -1,50 +1,101 @@
 #pragma once
 // Non-dimensional (prime-system) hydrodynamic derivatives of the standard submarine
-// equations of motion (Gertler & Hagen 1967, DTNSRDC report 2510; Feldman 1979,
-// DTNSRDC/SPD-0393-09). Each derivative multiplies a product of velocities and is made
-// dimensional with ½ρ L^k, the power k fixed by the product (docs/manoeuvring.md lists
-// them): e.g. Y = ½ρL² Yv' u v, N = ½ρL⁴ Nr' u r, M = ½ρL⁵ Mqdot' q̇.
+// equations of motion: the quasi-steady terms of Gertler & Hagen (1967, DTNSRDC report
+// 2510) in the revised set of Feldman (1979, DTNSRDC/SPD-0393-09) as Healey & Lienard
+// (1993, IEEE J. Oceanic Eng. 18(3)) and Prestero (2001) use them, and the whole 6 x 6
+// added-mass matrix. Each derivative multiplies a product of velocities (and deflections)
+// and is made dimensional with ½ρ L^k, k fixed by the product: 2 for a force of two linear
+// velocities, one more per angular rate, one more for a moment (docs/manoeuvring.md
+// lists every term with its product and k): e.g. Y = ½ρL² Yv' u v, N = ½ρL⁴ Nr' u r,
+// K = ½ρL⁴ Kvq' v q, M = ½ρL⁵ Mqdot' q̇.
 //
-// Names in decks are the subscripts written without primes or separators: "Yv" is Y'_v,
-// "Yvdot" is Y'_v̇, "Yvav" is Y'_v|v|, "Xdrdr" is X'_δrδr, "Zds" is Z'_δs. A deck gives any
-// subset: missing derivatives are zero (the case README lists what was assumed), an
-// unknown name throws UnknownCoefficientError.
+// Names in decks are the subscripts written without primes or separators: "Yv" is Y'_v
+// (times u v), "Yvq" is Y'_vq (v q), "Yvav" is Y'_v|v|, "Xqds" is X'_qδs (u q δs),
+// "Xdrdr" is X'_δrδr, "Zds" is Z'_δs, "Kvdot" is K'_v̇, "Z0" is Z'_* (u²). The factors
+// of a product may come in any order ("Zpr" is "Zrp"). A deck gives any subset: missing
+// derivatives are zero, an unknown name throws UnknownCoefficientError.
 
+#include <Eigen/Dense>
+
+#include <cstdint>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace freerun::manoeuvring {
 
-struct HydroDerivatives {
-    // surge
-    double Xudot = 0, Xuu = 0, Xvv = 0, Xww = 0, Xqq = 0, Xrr = 0, Xvr = 0, Xwq = 0;
-    double Xdrdr = 0, Xdsds = 0, Xdbdb = 0;
-    // sway
-    double Yvdot = 0, Yrdot = 0, Ypdot = 0, Yv = 0, Yr = 0, Yp = 0, Yvav = 0, Yrar = 0;
-    double Yvar = 0, Ywp = 0, Ypq = 0, Ydr = 0;
-    // heave
-    double Zwdot = 0, Zqdot = 0, Zw = 0, Zq = 0, Zwaw = 0, Zqaq = 0, Zwaq = 0, Z0 = 0;
-    double Zvv = 0, Zrr = 0, Zrp = 0, Zvp = 0, Zds = 0, Zdb = 0;
-    // roll
-    double Kpdot = 0, Kp = 0, Kpap = 0, Kv = 0, Kr = 0, K0 = 0, Kdr = 0;
-    // pitch
-    double Mwdot = 0, Mqdot = 0, Mw = 0, Mq = 0, Mwaw = 0, Mqaq = 0, Mwaq = 0, M0 = 0;
-    double Mvv = 0, Mrr = 0, Mrp = 0, Mvp = 0, Mds = 0, Mdb = 0;
-    // yaw
-    double Nvdot = 0, Nrdot = 0, Nv = 0, Nr = 0, Np = 0, Nvav = 0, Nrar = 0, Nvar = 0;
-    double Nwp = 0, Npq = 0, Ndr = 0;
+using Vector6 = Eigen::Matrix<double, 6, 1>;
+using Matrix6 = Eigen::Matrix<double, 6, 6>;
 
-    /// Sets the named derivatives; throws UnknownCoefficientError on a name not listed in
-    /// `names()`. Names not in the map keep their value (zero by default).
-    static HydroDerivatives fromMap(const std::map<std::string, double>& values);
+/// One factor of a term's product: a velocity through the water (m/s, rad/s), its
+/// magnitude, or a control deflection (rad).
+enum class Factor : std::uint8_t {
+    u,
+    v,
+    w,
+    p,
+    q,
+    r,
+    absU,
+    absV,
+    absW,
+    absP,
+    absQ,
+    absR,
+    rudder,
+    sternPlanes,
+    bowPlanes
+};
 
-    /// Every name a deck may use, in declaration order.
+/// One derivative: the term of equation X … N it belongs to.
+struct HydroTerm {
+    std::string name;            ///< deck name, "Yvq"
+    int equation = 0;            ///< 0 … 5: X, Y, Z, K, M, N
+    std::vector<Factor> product; ///< what it multiplies (empty for an added mass)
+    int acceleration = -1;       ///< 0 … 5: multiplies u̇ … ṙ (an added mass); else -1
+    int lengthPower = 0;         ///< k of ½ρL^k
+    std::string formula;         ///< "½ρL⁴ Y'vq v q", for docs and messages
+};
+
+/// The deflections the control terms multiply [rad].
+struct Deflections {
+    double rudder = 0, sternPlanes = 0, bowPlanes = 0;
+};
+
+class HydroDerivatives {
+public:
+    HydroDerivatives();
+
+    /// Every term, quasi-steady ones first (in the order docs/manoeuvring.md lists them),
+    /// then the 36 added masses Xudot … Nrdot.
+    static const std::vector<HydroTerm>& terms();
+    /// The term a name stands for, its factors in any order ("Zpr" is "Zrp"); throws
+    /// UnknownCoefficientError, with the closest name, for any other.
+    static std::size_t index(std::string_view name);
+    /// Every name a deck may use, in the order of terms().
     static std::vector<std::string> names();
+    /// The terms as Markdown tables, equation by equation, and the added masses (the list
+    /// docs/manoeuvring.md carries).
+    static std::string termsMarkdown();
 
-    /// The value of one derivative by name (UnknownCoefficientError if unknown).
-    double get(const std::string& name) const;
-    void set(const std::string& name, double value);
+    double& operator[](std::string_view name) { return values_[index(name)]; }
+    double operator[](std::string_view name) const { return values_[index(name)]; }
+    double value(std::size_t term) const { return values_[term]; }
+
+    /// Sets the named derivatives (UnknownCoefficientError on a name not in names()).
+    static HydroDerivatives fromMap(const std::map<std::string, double>& values);
+    double get(const std::string& name) const { return (*this)[name]; }
+    void set(const std::string& name, double value) { (*this)[name] = value; }
+
+    /// The quasi-steady forces and moments [N, N m] of all terms at the body velocities
+    /// ν = (u, v, w, p, q, r) through the water and the deflections.
+    Vector6 forces(const Vector6& nu, const Deflections& d, double density, double length) const;
+    /// M_A: the added masses made dimensional, M_A(i, j) multiplying ν̇_j in equation i.
+    Matrix6 addedMass(double density, double length) const;
+
+private:
+    std::vector<double> values_;
 };
 
 } // namespace freerun::manoeuvring

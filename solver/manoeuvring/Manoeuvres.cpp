@@ -70,7 +70,7 @@ double depthKeepingSign(const SubmarineModel& model, const TrimState& trim) {
         const double dTheta = -lu.solve(sys.B)(3, 0);
         if (dTheta != 0) return dTheta < 0 ? 1.0 : -1.0;
     }
-    return model.config().derivatives.Mds > 0 ? -1.0 : 1.0;
+    return model.config().derivatives["Mds"] > 0 ? -1.0 : 1.0;
 }
 
 // The stern-plane command of DepthKeeping about the trim sample s0.

@@ -13,12 +13,21 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+/// A vehicle whose mass matrix M_RB - M_A is not positive definite (added masses of the
+/// wrong sign, say): the deck reports it at its derivatives.
+class MassMatrixError : public ManoeuvringError {
+public:
+    using ManoeuvringError::ManoeuvringError;
+};
+
 /// A coefficient deck named a derivative the model does not know; `name()` is that name,
 /// so a typo (say "Yvv" for "Yvav") is reported rather than silently ignored.
 class UnknownCoefficientError : public ManoeuvringError {
 public:
-    explicit UnknownCoefficientError(const std::string& name)
-        : ManoeuvringError("unknown hydrodynamic coefficient '" + name + "'"), name_(name) {}
+    explicit UnknownCoefficientError(const std::string& name, const std::string& closest = "")
+        : ManoeuvringError("unknown hydrodynamic coefficient '" + name + "'" +
+                           (closest.empty() ? "" : ", did you mean '" + closest + "'?")),
+          name_(name) {}
     const std::string& name() const { return name_; }
 
 private:

@@ -3,98 +3,41 @@
 #include "solver/manoeuvring/ManoeuvringError.hpp"
 
 #include <cmath>
+#include <sstream>
 
 namespace freerun::manoeuvring {
 
 namespace {
 
-double sq(double a) {
-    return a * a;
+Eigen::Matrix3d skew(const Eigen::Vector3d& a) {
+    Eigen::Matrix3d S;
+    S << 0, -a.z(), a.y(), //
+        a.z(), 0, -a.x(),  //
+        -a.y(), a.x(), 0;
+    return S;
 }
-double sabs(double a) {
-    return a * std::abs(a);
-} // a|a|
 
-// Rigid-body mass matrix of seed 000 eq. (1): the acceleration terms with CG offset.
+// Rigid-body mass matrix of seed 000 eq. (1) with the products of inertia of Gertler &
+// Hagen (1967): [m 1, -m S(r_G); m S(r_G), I_o], S(a) b = a x b.
 Matrix6 rigidBodyMass(const VehicleConfig& c) {
-    const double m = c.mass;
-    const double xg = c.cg.x(), yg = c.cg.y(), zg = c.cg.z();
-    Matrix6 M;
-    M << m, 0, 0, 0, m * zg, -m * yg,            //
-        0, m, 0, -m * zg, 0, m * xg,             //
-        0, 0, m, m * yg, -m * xg, 0,             //
-        0, -m * zg, m * yg, c.inertia.x(), 0, 0, //
-        m * zg, 0, -m * xg, 0, c.inertia.y(), 0, //
-        -m * yg, m * xg, 0, 0, 0, c.inertia.z();
+    Matrix6 M = Matrix6::Zero();
+    M.topLeftCorner<3, 3>() = c.mass * Eigen::Matrix3d::Identity();
+    M.topRightCorner<3, 3>() = -c.mass * skew(c.cg);
+    M.bottomLeftCorner<3, 3>() = c.mass * skew(c.cg);
+    M.bottomRightCorner<3, 3>() = c.inertiaTensor();
     return M;
 }
 
-// Added-mass derivatives M_A, dimensional with ½ρL^k (k = 3 for force per linear
-// acceleration, 4 for force per angular or moment per linear, 5 for moment per angular).
-Matrix6 addedMass(const VehicleConfig& c) {
-    const HydroDerivatives& d = c.derivatives;
-    const double h = 0.5 * c.density, L = c.length;
-    const double h3 = h * std::pow(L, 3), h4 = h3 * L, h5 = h4 * L;
-    Matrix6 A = Matrix6::Zero();
-    A(0, 0) = h3 * d.Xudot;
-    A(1, 1) = h3 * d.Yvdot;
-    A(1, 3) = h4 * d.Ypdot;
-    A(1, 5) = h4 * d.Yrdot;
-    A(2, 2) = h3 * d.Zwdot;
-    A(2, 4) = h4 * d.Zqdot;
-    A(3, 3) = h5 * d.Kpdot;
-    A(4, 2) = h4 * d.Mwdot;
-    A(4, 4) = h5 * d.Mqdot;
-    A(5, 1) = h4 * d.Nvdot;
-    A(5, 5) = h5 * d.Nrdot;
-    return A;
-}
-
 // The velocity terms of seed 000 eq. (1) (everything but the accelerations), about the
-// body origin; they are moved to the right-hand side.
+// body origin, moved to the right-hand side: m (ω × v + ω × (ω × r_G)) and
+// ω × (I_o ω) + m r_G × (ω × v); with a diagonal I_o they are the equations'
+// (I_z - I_y) q r, m[-v r + w q - x_G (q² + r²) + ...] written out.
 Vector6 rigidBodyVelocityTerms(const VehicleConfig& c, const Vector6& n) {
-    const double u = n(0), v = n(1), w = n(2), p = n(3), q = n(4), r = n(5);
-    const double m = c.mass, xg = c.cg.x(), yg = c.cg.y(), zg = c.cg.z();
-    const double Ix = c.inertia.x(), Iy = c.inertia.y(), Iz = c.inertia.z();
+    const Eigen::Vector3d v = n.head<3>(), omega = n.tail<3>();
+    const Eigen::Vector3d wv = omega.cross(v);
     Vector6 f;
-    f(0) = m * (-v * r + w * q - xg * (sq(q) + sq(r)) + yg * p * q + zg * p * r);
-    f(1) = m * (-w * p + u * r - yg * (sq(r) + sq(p)) + zg * q * r + xg * q * p);
-    f(2) = m * (-u * q + v * p - zg * (sq(p) + sq(q)) + xg * r * p + yg * r * q);
-    f(3) = (Iz - Iy) * q * r + m * (yg * (-u * q + v * p) - zg * (-w * p + u * r));
-    f(4) = (Ix - Iz) * r * p + m * (zg * (-v * r + w * q) - xg * (-u * q + v * p));
-    f(5) = (Iy - Ix) * p * q + m * (xg * (-w * p + u * r) - yg * (-v * r + w * q));
-    return f;
-}
-
-// Quasi-steady hydrodynamic forces of Gertler & Hagen (1967) in the subset that
-// HydroDerivatives holds; the ½ρL^k of each term follows the dimensions of its product.
-Vector6 hydrodynamicForces(const VehicleConfig& c, const Vector6& n, const Controls& ctl) {
-    const HydroDerivatives& d = c.derivatives;
-    const double u = n(0), v = n(1), w = n(2), p = n(3), q = n(4), r = n(5);
-    const double h = 0.5 * c.density, L = c.length;
-    const double h2 = h * L * L, h3 = h2 * L, h4 = h3 * L, h5 = h4 * L;
-    const double dr = ctl.rudder, ds = ctl.sternPlanes, db = ctl.bowPlanes;
-    const double uu = sabs(u); // keeps a control force's sign when going astern
-    Vector6 f;
-    f(0) = h4 * (d.Xqq * sq(q) + d.Xrr * sq(r)) + h3 * (d.Xvr * v * r + d.Xwq * w * q) +
-           h2 * (d.Xuu * sabs(u) + d.Xvv * sq(v) + d.Xww * sq(w)) +
-           h2 * sq(u) * (d.Xdrdr * sq(dr) + d.Xdsds * sq(ds) + d.Xdbdb * sq(db));
-    f(1) = h4 * (d.Yrar * sabs(r) + d.Ypq * p * q) +
-           h3 * (d.Yp * u * p + d.Yr * u * r + d.Yvar * v * std::abs(r) + d.Ywp * w * p) +
-           h2 * (d.Yv * u * v + d.Yvav * sabs(v)) + h2 * uu * d.Ydr * dr;
-    f(2) = h4 * (d.Zqaq * sabs(q) + d.Zrr * sq(r) + d.Zrp * r * p) +
-           h3 * (d.Zq * u * q + d.Zwaq * w * std::abs(q) + d.Zvp * v * p) +
-           h2 * (d.Z0 * sq(u) + d.Zw * u * w + d.Zwaw * sabs(w) + d.Zvv * sq(v)) +
-           h2 * uu * (d.Zds * ds + d.Zdb * db);
-    f(3) = h5 * d.Kpap * sabs(p) + h4 * (d.Kp * u * p + d.Kr * u * r) +
-           h3 * (d.K0 * sq(u) + d.Kv * u * v) + h3 * uu * d.Kdr * dr;
-    f(4) = h5 * (d.Mqaq * sabs(q) + d.Mrr * sq(r) + d.Mrp * r * p) +
-           h4 * (d.Mq * u * q + d.Mwaq * w * std::abs(q) + d.Mvp * v * p) +
-           h3 * (d.M0 * sq(u) + d.Mw * u * w + d.Mwaw * sabs(w) + d.Mvv * sq(v)) +
-           h3 * uu * (d.Mds * ds + d.Mdb * db);
-    f(5) = h5 * (d.Nrar * sabs(r) + d.Npq * p * q) +
-           h4 * (d.Nr * u * r + d.Np * u * p + d.Nvar * v * std::abs(r) + d.Nwp * w * p) +
-           h3 * (d.Nv * u * v + d.Nvav * sabs(v)) + h3 * uu * d.Ndr * dr;
+    f.head<3>() = c.mass * (wv + omega.cross(omega.cross(c.cg)));
+    f.tail<3>() = omega.cross(c.inertiaTensor() * omega) + c.mass * c.cg.cross(wv);
     return f;
 }
 
@@ -125,6 +68,20 @@ double Controls::channel(ControlChannel c) const {
     return 0;
 }
 
+Eigen::Matrix3d VehicleConfig::inertiaTensor() const {
+    const double Ixy = productsOfInertia.x(), Ixz = productsOfInertia.y(),
+                 Iyz = productsOfInertia.z();
+    Eigen::Matrix3d I;
+    I << inertia.x(), -Ixy, -Ixz, //
+        -Ixy, inertia.y(), -Iyz,  //
+        -Ixz, -Iyz, inertia.z();
+    return I;
+}
+
+Matrix6 massMatrix(const VehicleConfig& c) {
+    return rigidBodyMass(c) - c.derivatives.addedMass(c.density, c.length);
+}
+
 void VehicleConfig::validate() const {
     if (!(length > 0) || !(mass > 0) || !(displacedVolume > 0) || !(density > 0) || !(gravity > 0))
         throw ManoeuvringError("vehicle '" + name +
@@ -137,15 +94,26 @@ void VehicleConfig::validate() const {
     for (const auto& s : surfaces)
         if (s.liftAxis != 1 && s.liftAxis != 2)
             throw ManoeuvringError("lifting surface: lift axis must be body y or z");
+    // the kinetic energy ½ νᵀ (M_RB - M_A) ν of any motion is positive: the symmetric part
+    // of the mass matrix is positive definite (else the body would accelerate by itself)
+    const Matrix6 M = massMatrix(*this);
+    const double smallest =
+        Eigen::SelfAdjointEigenSolver<Matrix6>(0.5 * (M + M.transpose())).eigenvalues().minCoeff();
+    if (!(smallest > 0)) {
+        std::ostringstream s;
+        s << "vehicle '" << name << "': the mass matrix M_RB - M_A is not positive definite "
+          << "(its symmetric part's smallest eigenvalue is " << smallest
+          << "): check the signs of the added-mass derivatives (Xudot, Yvdot, ... are "
+          << "negative) and the products of inertia";
+        throw MassMatrixError(s.str());
+    }
 }
 
 SubmarineModel::SubmarineModel(VehicleConfig config, Eigen::Vector3d current)
     : config_(std::move(config)), current_(current) {
     config_.validate();
-    mass_ = rigidBodyMass(config_) - addedMass(config_);
+    mass_ = manoeuvring::massMatrix(config_);
     massLu_.compute(mass_);
-    if (!(std::abs(mass_.determinant()) > 0))
-        throw ManoeuvringError("vehicle '" + config_.name + "': singular mass matrix");
 }
 
 Eigen::Matrix3d SubmarineModel::rotation(double phi, double theta, double psi) {
@@ -164,7 +132,8 @@ ForceBreakdown SubmarineModel::forces(const Eigen::VectorXd& x, const Controls& 
     const Vector6 nu = x.segment<6>(state::u);
     const Eigen::Vector3d vel = nu.head<3>(), omega = nu.tail<3>();
     ForceBreakdown f;
-    f.hydrodynamic = hydrodynamicForces(config_, nu, c);
+    f.hydrodynamic = config_.derivatives.forces(nu, {c.rudder, c.sternPlanes, c.bowPlanes},
+                                                config_.density, config_.length);
     f.hydrostatic = hydrostaticForces(weight(), buoyancy(), config_.cg, config_.cb, x(state::phi),
                                       x(state::theta));
     f.propeller = config_.propulsion.evaluate(c.propellerRate, c.thrust, nu(0), config_.density);

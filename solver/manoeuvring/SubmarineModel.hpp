@@ -8,7 +8,7 @@
 //                    + F_crossflow − C_RB(ν_r) ν_r
 //
 // with M_RB and C_RB the rigid-body terms of seed 000 eq. (1) (CG at r_G from the body
-// origin, inertias about that origin, no products of inertia), M_A the added-mass
+// origin, inertias and products of inertia about that origin), M_A the added-mass
 // derivatives, F_hydro the quasi-steady expansion of HydroDerivatives.hpp. In a constant
 // earth-fixed current V_c the body-axis velocity through the water ν_r = ν − Rᵀ V_c obeys
 // exactly the calm-water equations (d/dt of Rᵀ V_c cancels the ω × Rᵀ V_c part of the
@@ -38,9 +38,6 @@ constexpr int u = 6, v = 7, w = 8, p = 9, q = 10, r = 11;
 constexpr int size = 12;
 } // namespace state
 
-using Vector6 = Eigen::Matrix<double, 6, 1>;
-using Matrix6 = Eigen::Matrix<double, 6, 6>;
-
 /// Control positions acting on the body: deflections [rad], propeller rate [rev/s] and,
 /// for Propulsion::Kind::direct, the thrust [N] itself.
 struct Controls {
@@ -57,17 +54,27 @@ struct VehicleConfig {
     double mass = 0;                                   ///< m [kg]; weight W = m g
     double displacedVolume = 0;                        ///< ∇ [m³]; buoyancy B = ρ g ∇
     Eigen::Vector3d inertia = Eigen::Vector3d::Zero(); ///< Ixx, Iyy, Izz about the origin
-    Eigen::Vector3d cg = Eigen::Vector3d::Zero();      ///< r_G [m], body axes
-    Eigen::Vector3d cb = Eigen::Vector3d::Zero();      ///< r_B [m], body axes
+    /// Ixy, Ixz, Iyz [kg m²] about the origin (Ixy = ∫ x y dm; the tensor's off-diagonal
+    /// entries are their negatives)
+    Eigen::Vector3d productsOfInertia = Eigen::Vector3d::Zero();
+    Eigen::Vector3d cg = Eigen::Vector3d::Zero(); ///< r_G [m], body axes
+    Eigen::Vector3d cb = Eigen::Vector3d::Zero(); ///< r_B [m], body axes
     HydroDerivatives derivatives;
     std::vector<LiftingSurface> surfaces;
     std::optional<CrossFlowDrag> crossFlow;
     Propulsion propulsion;
     ActuatorLimits rudder, sternPlanes, bowPlanes;
 
-    /// Throws ManoeuvringError unless L, m, ∇, the inertias and ρ are positive.
+    /// I_o, the inertia tensor about the origin.
+    Eigen::Matrix3d inertiaTensor() const;
+    /// Throws ManoeuvringError unless L, m, ∇, the inertias and ρ are positive and the mass
+    /// matrix M_RB - M_A is positive definite.
     void validate() const;
 };
+
+/// M_RB - M_A: the rigid body's mass and inertia (with r_G and the products of inertia)
+/// less the added masses.
+Matrix6 massMatrix(const VehicleConfig& c);
 
 /// The force groups of one state, each about the body origin in body axes, for output
 /// and tests (their sum less the rigid-body term drives ν̇).

@@ -6,6 +6,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <fstream>
+#include <map>
 #include <numbers>
 #include <set>
 #include <sstream>
@@ -156,8 +157,8 @@ VehicleConfig readVehicleNodes(const YAML::Node& root, const std::string& source
     const Reader r{source};
     r.onlyKeys(root, "",
                {"name", "length", "density", "gravity", "mass", "displaced_volume", "inertia",
-                "centre_of_gravity", "centre_of_buoyancy", "derivatives", "actuators", "propulsion",
-                "cross_flow_drag", "lifting_surfaces", "notes"});
+                "products_of_inertia", "centre_of_gravity", "centre_of_buoyancy", "derivatives",
+                "actuators", "propulsion", "cross_flow_drag", "lifting_surfaces", "notes"});
     VehicleConfig c;
     c.name = root["name"] ? root["name"].as<std::string>() : source;
     c.length = r.required(root, "length");
@@ -171,17 +172,26 @@ VehicleConfig readVehicleNodes(const YAML::Node& root, const std::string& source
     else
         c.displacedVolume = r.required(root, "displaced_volume");
     c.inertia = r.vector3(root, "inertia");
+    c.productsOfInertia = r.vector3(root, "products_of_inertia");
     c.cg = r.vector3(root, "centre_of_gravity");
     c.cb = r.vector3(root, "centre_of_buoyancy");
     if (const YAML::Node d = root["derivatives"]) {
         if (!d.IsMap()) r.fail(d, "derivatives: a mapping expected");
+        std::map<std::size_t, std::string> given; // term -> the name that gave it
         for (const auto& kv : d) {
             const auto name = kv.first.as<std::string>();
+            std::size_t term = 0;
             try {
-                c.derivatives.set(name, r.number(kv.second, "derivatives." + name));
+                term = HydroDerivatives::index(name);
             } catch (const UnknownCoefficientError& e) {
                 r.fail(kv.first, std::string(e.what()) + " (derivatives." + name + ")");
             }
+            // Zpr and Zrp are one term: given twice, which value was meant is not known
+            if (const auto [it, fresh] = given.emplace(term, name); !fresh)
+                r.fail(kv.first, "derivatives." + name + " is the term derivatives." + it->second +
+                                     " already gives (" + HydroDerivatives::terms()[term].formula +
+                                     "): give it once");
+            c.derivatives.set(name, r.number(kv.second, "derivatives." + name));
         }
     }
     if (const YAML::Node a = root["actuators"]) {
@@ -217,6 +227,8 @@ VehicleConfig readVehicleNodes(const YAML::Node& root, const std::string& source
     }
     try {
         c.validate();
+    } catch (const MassMatrixError& e) {
+        r.fail(root["derivatives"] ? root["derivatives"] : root, e.what());
     } catch (const ManoeuvringError& e) {
         throw ManoeuvringError(source + ": " + e.what());
     }

@@ -3,8 +3,11 @@
 // tables and actuator limits in degrees, derivatives per radian as the literature gives):
 //
 //   name, length, density, gravity, mass, displaced_volume (m³, or "neutral": m/ρ),
-//   inertia: [Ixx, Iyy, Izz], centre_of_gravity: [x, y, z], centre_of_buoyancy: [x, y, z]
+//   inertia: [Ixx, Iyy, Izz], products_of_inertia: [Ixy, Ixz, Iyz] (kg m², about the
+//   origin, Ixy = ∫ x y dm; default 0), centre_of_gravity: [x, y, z],
+//   centre_of_buoyancy: [x, y, z]
 //   derivatives: { Yv: -0.02065, ... }          # prime system, HydroDerivatives names
+//                 (a product's factors in any order, each term once)
 //   actuators: { rudder | stern_planes | bow_planes:
 //                { max_angle_deg, max_rate_deg_s, time_constant_s } }
 //   propulsion: { kind: direct }

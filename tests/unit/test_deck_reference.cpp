@@ -5,6 +5,7 @@
 #include "solver/io/AtomicFile.hpp"
 #include "solver/io/DeckSchema.hpp"
 #include "solver/io/PropellerDeck.hpp"
+#include "solver/manoeuvring/HydroDerivatives.hpp"
 #include "solver/manoeuvring/ManoeuvreDeck.hpp"
 
 #include <gtest/gtest.h>
@@ -102,4 +103,22 @@ TEST(PropellerDeckReference, CommittedFileMatchesTheSchema) {
     expectCommittedFileMatches(docs / "propeller-deck-reference.md",
                                freerun::io::propellerDeckReferenceMarkdown(),
                                "solver/io/PropellerDeck.cpp");
+}
+
+// docs/manoeuvring.md carries the list of every hydrodynamic term between two markers; the
+// list is HydroDerivatives' own table, so the page cannot drift from the code.
+TEST(HydroTermsReference, ManoeuvringPageListsEveryTerm) {
+    const fs::path page = docs / "manoeuvring.md";
+    const std::string begin = "<!-- hydrodynamic terms: generated from "
+                              "solver/manoeuvring/HydroDerivatives.cpp; do not edit. Regenerate "
+                              "with FREERUN_UPDATE_DOCS=1 ./test_deck_reference -->\n";
+    const std::string end = "<!-- end of the hydrodynamic terms -->";
+    const std::string text = readFile(page);
+    const auto a = text.find(begin), b = text.find(end);
+    ASSERT_NE(a, std::string::npos) << page << " has no line " << begin;
+    ASSERT_NE(b, std::string::npos) << page << " has no line " << end;
+    ASSERT_LT(a, b);
+    const std::string generated = freerun::manoeuvring::HydroDerivatives::termsMarkdown();
+    const std::string updated = text.substr(0, a + begin.size()) + generated + text.substr(b);
+    expectCommittedFileMatches(page, updated, "solver/manoeuvring/HydroDerivatives.cpp");
 }

@@ -35,10 +35,10 @@ VehicleConfig linearSwayYawVehicle() {
     c.cg = {0.01 * c.length, 0, 0};                                 // x_G' = 0.01
     c.cb = c.cg;                                                    // no pitch moment
     auto& d = c.derivatives;
-    d.Yv = -0.03, d.Yr = 0.008, d.Nv = -0.004, d.Nr = -0.005;
-    d.Yvdot = -0.03, d.Yrdot = -0.001, d.Nvdot = -0.001, d.Nrdot = -0.002;
-    d.Ydr = 0.006, d.Ndr = -0.003;
-    d.Xuu = -0.003, d.Xudot = -0.001;
+    d["Yv"] = -0.03, d["Yr"] = 0.008, d["Nv"] = -0.004, d["Nr"] = -0.005;
+    d["Yvdot"] = -0.03, d["Yrdot"] = -0.001, d["Nvdot"] = -0.001, d["Nrdot"] = -0.002;
+    d["Ydr"] = 0.006, d["Ndr"] = -0.003;
+    d["Xuu"] = -0.003, d["Xudot"] = -0.001;
     c.rudder.maxRate = 1.0; // a quick step: the steady state is what is checked
     return c;
 }
@@ -56,8 +56,8 @@ TEST(Manoeuvring, LinearSwayYawSteadyTurnRate) {
     const SubmarineModel model(c);
     const auto& d = c.derivatives;
     const double m = 0.03, xg = 0.01, delta = 2 * kDeg;
-    const double expected =
-        -delta * (d.Yv * d.Ndr - d.Nv * d.Ydr) / (d.Yv * (d.Nr - m * xg) - d.Nv * (d.Yr - m));
+    const double expected = -delta * (d["Yv"] * d["Ndr"] - d["Nv"] * d["Ydr"]) /
+                            (d["Yv"] * (d["Nr"] - m * xg) - d["Nv"] * (d["Yr"] - m));
     EXPECT_NEAR(expected, -0.0560, 5e-4); // the hand value: the formula is read right
 
     const ManoeuvreResult r = turningCircle(model, 2.0, delta, {0.05, 600});
@@ -76,8 +76,8 @@ TEST(Manoeuvring, AccelerationFromRestTanh) {
     const VehicleConfig c = linearSwayYawVehicle();
     const SubmarineModel model(c);
     const double h2 = 0.5 * c.density * c.length * c.length;
-    const double k = -h2 * c.derivatives.Xuu, U = 2.0;
-    const double massX = c.mass - h2 * c.length * c.derivatives.Xudot;
+    const double k = -h2 * c.derivatives["Xuu"], U = 2.0;
+    const double massX = c.mass - h2 * c.length * c.derivatives["Xudot"];
     Commands thrust;
     thrust.thrust = k * U * U;
     const ManoeuvreResult r = accelerationFromRest(model, thrust, {0.02, 300});
@@ -289,10 +289,10 @@ TEST(Manoeuvring, UnknownCoefficientNamesItself) {
         EXPECT_EQ(e.name(), "Yvv");
     }
     const auto d = HydroDerivatives::fromMap({{"Yv", -0.02}, {"Ndr", 0.01}});
-    EXPECT_EQ(d.Yv, -0.02);
-    EXPECT_EQ(d.Ndr, 0.01);
-    EXPECT_EQ(d.Nv, 0.0); // missing: zero
-    EXPECT_EQ(HydroDerivatives::names().size(), 69u);
+    EXPECT_EQ(d["Yv"], -0.02);
+    EXPECT_EQ(d["Ndr"], 0.01);
+    EXPECT_EQ(d["Nv"], 0.0);                           // missing: zero
+    EXPECT_EQ(HydroDerivatives::names().size(), 131u); // 95 quasi-steady, 36 added masses
 }
 
 TEST(Manoeuvring, DeckErrorsNameLineAndKey) {
@@ -307,7 +307,8 @@ TEST(Manoeuvring, DeckErrorsNameLineAndKey) {
         return std::string("no error");
     };
     EXPECT_EQ(message(base + "derivatives:\n  Yv: -0.02\n  Yvv: 1\n"),
-              "v.yaml:7: unknown hydrodynamic coefficient 'Yvv' (derivatives.Yvv)");
+              "v.yaml:7: unknown hydrodynamic coefficient 'Yvv', did you mean 'Yv'? "
+              "(derivatives.Yvv)");
     EXPECT_EQ(message(base + "colour: red\n"), "v.yaml:5: unknown key 'colour'");
     EXPECT_EQ(message("mass: 10\n"), "v.yaml:1: missing key 'length'");
     const VehicleConfig c = parseVehicle(base + "density: 1000\n", "v.yaml");

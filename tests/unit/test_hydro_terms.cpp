@@ -1,0 +1,282 @@
+// Every term of the standard submarine equations (solver/manoeuvring/HydroDerivatives):
+// each derivative's force against its product written out by hand from Gertler & Hagen
+// (1967) / Feldman (1979) as Healey & Lienard (1993) print them, at one state; the
+// added-mass matrix entries; the two orders of a product; the products of inertia in the
+// rigid-body terms; and the deck's errors for a term given twice and a mass matrix that
+// is not positive definite.
+#include "solver/manoeuvring/HydroDerivatives.hpp"
+#include "solver/manoeuvring/ManoeuvringError.hpp"
+#include "solver/manoeuvring/SubmarineModel.hpp"
+#include "solver/manoeuvring/VehicleDeck.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+using namespace freerun::manoeuvring;
+
+namespace {
+
+// one state with every velocity, rate and deflection non-zero and distinct
+constexpr double rho = 1000, L = 2;
+constexpr double u = 1.3, v = 0.21, w = -0.17, p = 0.05, q = -0.043, r = 0.071;
+constexpr double dr = 0.1, ds = -0.06, db = 0.08;
+const double h2 = 0.5 * rho * L * L, h3 = h2 * L, h4 = h3 * L, h5 = h4 * L;
+
+struct Expected {
+    const char* name;
+    int equation;
+    double force; // with the derivative 1
+};
+
+// the hand computation: ½ρL^k times the product of each term
+const std::vector<Expected>& handValues() {
+    const double au = std::abs(u), av = std::abs(v), aw = std::abs(w), ap = std::abs(p),
+                 aq = std::abs(q), ar = std::abs(r);
+    static const std::vector<Expected> e = {
+        // X
+        {"Xuu", 0, h2 * u * au},
+        {"Xvv", 0, h2 * v * v},
+        {"Xww", 0, h2 * w * w},
+        {"Xpp", 0, h4 * p * p},
+        {"Xqq", 0, h4 * q * q},
+        {"Xrr", 0, h4 * r * r},
+        {"Xpr", 0, h4 * p * r},
+        {"Xvr", 0, h3 * v * r},
+        {"Xwq", 0, h3 * w * q},
+        {"Xvp", 0, h3 * v * p},
+        {"Xqds", 0, h3 * u * q * ds},
+        {"Xqdb", 0, h3 * u * q * db},
+        {"Xrdr", 0, h3 * u * r * dr},
+        {"Xvdr", 0, h2 * u * v * dr},
+        {"Xwds", 0, h2 * u * w * ds},
+        {"Xwdb", 0, h2 * u * w * db},
+        {"Xdrdr", 0, h2 * u * u * dr * dr},
+        {"Xdsds", 0, h2 * u * u * ds * ds},
+        {"Xdbdb", 0, h2 * u * u * db * db},
+        // Y
+        {"Y0", 1, h2 * u * u},
+        {"Yv", 1, h2 * u * v},
+        {"Yr", 1, h3 * u * r},
+        {"Yp", 1, h3 * u * p},
+        {"Yvav", 1, h2 * v * av},
+        {"Yvar", 1, h3 * v * ar},
+        {"Yrar", 1, h4 * r * ar},
+        {"Ypap", 1, h4 * p * ap},
+        {"Yvq", 1, h3 * v * q},
+        {"Yvw", 1, h2 * v * w},
+        {"Ywp", 1, h3 * w * p},
+        {"Ywr", 1, h3 * w * r},
+        {"Ypq", 1, h4 * p * q},
+        {"Yqr", 1, h4 * q * r},
+        {"Ydr", 1, h2 * u * au * dr},
+        // Z
+        {"Z0", 2, h2 * u * u},
+        {"Zw", 2, h2 * u * w},
+        {"Zq", 2, h3 * u * q},
+        {"Zaw", 2, h2 * u * aw},
+        {"Zwaw", 2, h2 * w * aw},
+        {"Zww", 2, h2 * w * w},
+        {"Zqaq", 2, h4 * q * aq},
+        {"Zwaq", 2, h3 * w * aq},
+        {"Zvv", 2, h2 * v * v},
+        {"Zvp", 2, h3 * v * p},
+        {"Zvr", 2, h3 * v * r},
+        {"Zpp", 2, h4 * p * p},
+        {"Zrr", 2, h4 * r * r},
+        {"Zrp", 2, h4 * r * p},
+        {"Zds", 2, h2 * u * au * ds},
+        {"Zdb", 2, h2 * u * au * db},
+        // K
+        {"K0", 3, h3 * u * u},
+        {"Kv", 3, h3 * u * v},
+        {"Kp", 3, h4 * u * p},
+        {"Kr", 3, h4 * u * r},
+        {"Kvav", 3, h3 * v * av},
+        {"Kpap", 3, h5 * p * ap},
+        {"Kvq", 3, h4 * v * q},
+        {"Kvw", 3, h3 * v * w},
+        {"Kwp", 3, h4 * w * p},
+        {"Kwr", 3, h4 * w * r},
+        {"Kpq", 3, h5 * p * q},
+        {"Kqr", 3, h5 * q * r},
+        {"Kdr", 3, h3 * u * au * dr},
+        // M
+        {"M0", 4, h3 * u * u},
+        {"Mw", 4, h3 * u * w},
+        {"Mq", 4, h4 * u * q},
+        {"Maw", 4, h3 * u * aw},
+        {"Mwaw", 4, h3 * w * aw},
+        {"Mww", 4, h3 * w * w},
+        {"Mqaq", 4, h5 * q * aq},
+        {"Mwaq", 4, h4 * w * aq},
+        {"Mawq", 4, h4 * aw * q},
+        {"Mvv", 4, h3 * v * v},
+        {"Mvp", 4, h4 * v * p},
+        {"Mvr", 4, h4 * v * r},
+        {"Mpp", 4, h5 * p * p},
+        {"Mrr", 4, h5 * r * r},
+        {"Mrp", 4, h5 * r * p},
+        {"Mds", 4, h3 * u * au * ds},
+        {"Mdb", 4, h3 * u * au * db},
+        // N
+        {"N0", 5, h3 * u * u},
+        {"Nv", 5, h3 * u * v},
+        {"Nr", 5, h4 * u * r},
+        {"Np", 5, h4 * u * p},
+        {"Nvav", 5, h3 * v * av},
+        {"Nvar", 5, h4 * v * ar},
+        {"Navr", 5, h4 * av * r},
+        {"Nrar", 5, h5 * r * ar},
+        {"Nvq", 5, h4 * v * q},
+        {"Nvw", 5, h3 * v * w},
+        {"Nwp", 5, h4 * w * p},
+        {"Nwr", 5, h4 * w * r},
+        {"Npq", 5, h5 * p * q},
+        {"Nqr", 5, h5 * q * r},
+        {"Ndr", 5, h3 * u * au * dr},
+    };
+    return e;
+}
+
+Vector6 velocities() {
+    Vector6 nu;
+    nu << u, v, w, p, q, r;
+    return nu;
+}
+
+} // namespace
+
+TEST(HydroTerms, EveryQuasiSteadyTermGivesItsHandComputedForce) {
+    std::set<std::string> seen;
+    for (const Expected& e : handValues()) {
+        HydroDerivatives d;
+        d[e.name] = 1;
+        const Vector6 f = d.forces(velocities(), {dr, ds, db}, rho, L);
+        for (int i = 0; i < 6; ++i)
+            EXPECT_NEAR(f(i), i == e.equation ? e.force : 0.0, 1e-12 * std::abs(e.force))
+                << e.name << ", equation " << i;
+        seen.insert(e.name);
+    }
+    // and the table holds no quasi-steady term the hand list does not
+    for (const HydroTerm& t : HydroDerivatives::terms())
+        if (t.acceleration < 0) {
+            EXPECT_TRUE(seen.count(t.name)) << t.name << " not checked";
+        }
+    EXPECT_EQ(seen.size(), handValues().size()); // each listed once
+}
+
+TEST(HydroTerms, TermsAddUpLinearly) {
+    HydroDerivatives d;
+    Vector6 expected = Vector6::Zero();
+    double c = 0.5;
+    for (const Expected& e : handValues()) {
+        d[e.name] = c;
+        expected(e.equation) += c * e.force;
+        c = -1.3 * c + 0.01; // distinct values of both signs
+    }
+    const Vector6 f = d.forces(velocities(), {dr, ds, db}, rho, L);
+    for (int i = 0; i < 6; ++i) EXPECT_NEAR(f(i), expected(i), 1e-12 * expected.norm());
+}
+
+TEST(HydroTerms, AddedMassesFillTheWholeMatrix) {
+    // ½ρL³ for a force per linear acceleration, L⁴ for a force per angular one or a moment
+    // per linear one, L⁵ for a moment per angular acceleration
+    const char* const eq = "XYZKMN";
+    const char* const var = "uvwpqr";
+    HydroDerivatives d;
+    for (int i = 0; i < 6; ++i)
+        for (int j = 0; j < 6; ++j) d[std::string(1, eq[i]) + var[j] + "dot"] = 10 * i + j + 1;
+    const Matrix6 A = d.addedMass(rho, L);
+    for (int i = 0; i < 6; ++i)
+        for (int j = 0; j < 6; ++j) {
+            const double k = (i < 3 && j < 3) ? h3 : (i >= 3 && j >= 3) ? h5 : h4;
+            EXPECT_NEAR(A(i, j), (10 * i + j + 1) * k, 1e-9) << eq[i] << var[j] << "dot";
+        }
+    // named ones of the issue: K'_v̇ in the roll row's v column, N'_ṗ in yaw's p column
+    HydroDerivatives one;
+    one["Kvdot"] = -0.002;
+    one["Npdot"] = 0.0005;
+    EXPECT_DOUBLE_EQ(one.addedMass(rho, L)(3, 1), -0.002 * h4);
+    EXPECT_DOUBLE_EQ(one.addedMass(rho, L)(5, 3), 0.0005 * h5);
+    EXPECT_EQ(one.forces(velocities(), {dr, ds, db}, rho, L), Vector6::Zero()); // not forces
+    EXPECT_EQ(HydroDerivatives::names().size(), handValues().size() + 36);
+}
+
+TEST(HydroTerms, EitherOrderOfAProductNamesOneTerm) {
+    EXPECT_EQ(HydroDerivatives::index("Zpr"), HydroDerivatives::index("Zrp"));
+    EXPECT_EQ(HydroDerivatives::index("Xdrv"), HydroDerivatives::index("Xvdr"));
+    EXPECT_EQ(HydroDerivatives::index("Kqp"), HydroDerivatives::index("Kpq"));
+    EXPECT_NE(HydroDerivatives::index("Mawq"), HydroDerivatives::index("Mwaq")); // |w|q, w|q|
+    HydroDerivatives d;
+    d["Xrp"] = 2;
+    EXPECT_EQ(d["Xpr"], 2);
+    try {
+        HydroDerivatives::index("Yvv");
+        FAIL() << "no error";
+    } catch (const UnknownCoefficientError& e) {
+        EXPECT_EQ(std::string(e.what()),
+                  "unknown hydrodynamic coefficient 'Yvv', did you mean 'Yv'?");
+    }
+}
+
+namespace {
+std::string deckError(const std::string& yaml) {
+    try {
+        parseVehicle(yaml, "v.yaml");
+    } catch (const ManoeuvringError& e) {
+        return e.what();
+    }
+    return "no error";
+}
+const std::string kBase = "length: 2\nmass: 10\ndisplaced_volume: neutral\ninertia: [1, 2, 2]\n";
+} // namespace
+
+TEST(HydroTerms, DeckRefusesBothOrdersOfOneProduct) {
+    EXPECT_EQ(deckError(kBase + "derivatives:\n  Zrp: 0.01\n  Yv: -0.02\n  Zpr: 0.02\n"),
+              "v.yaml:8: derivatives.Zpr is the term derivatives.Zrp already gives (½ρL⁴ "
+              "Z'rp r p): give it once");
+    const VehicleConfig c = parseVehicle(kBase + "derivatives:\n  Zpr: 0.02\n", "v.yaml");
+    EXPECT_EQ(c.derivatives["Zrp"], 0.02);
+}
+
+// Added masses of the wrong sign (Yvdot positive and larger than the mass) leave the body
+// an accelerating direction of negative kinetic energy: refused at the derivatives.
+TEST(HydroTerms, DeckRefusesAMassMatrixThatIsNotPositiveDefinite) {
+    const std::string bad = kBase + "derivatives:\n  Yv: -0.02\n  Yvdot: 0.01\n";
+    // ½ρL³ Y'v̇ = 0.5 1025 8 0.01 = 41 kg > m = 10 kg
+    const std::string m = deckError(bad);
+    EXPECT_EQ(m.rfind("v.yaml:6: vehicle 'v.yaml': the mass matrix M_RB - M_A is not positive "
+                      "definite",
+                      0),
+              0u)
+        << m;
+    EXPECT_EQ(deckError(kBase + "derivatives:\n  Yvdot: -0.01\n"), "no error");
+}
+
+// Products of inertia: with I_xz the tensor's off-diagonal -I_xz, a body turning about x
+// and z needs the pitch moment (I_x - I_z) p r + I_xz (p² - r²) (Gertler & Hagen's
+// M = I_y q̇ + (I_x - I_z) r p - I_xz (p² - r²)... on the left, with their sign of I_xz).
+TEST(HydroTerms, ProductsOfInertiaEnterTheRigidBodyTerms) {
+    VehicleConfig c = parseVehicle(kBase + "products_of_inertia: [0.1, 0.3, -0.2]\n", "v.yaml");
+    EXPECT_EQ(c.productsOfInertia, Eigen::Vector3d(0.1, 0.3, -0.2));
+    const double Ix = 1, Iy = 2, Iz = 2, Ixy = 0.1, Ixz = 0.3, Iyz = -0.2;
+    const SubmarineModel model(c);
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(state::size);
+    x(state::p) = p, x(state::q) = q, x(state::r) = r;
+    const Vector6 f = model.forces(x, {}).rigidBody;
+    // ω × (I ω) written out, with I = [Ix -Ixy -Ixz; -Ixy Iy -Iyz; -Ixz -Iyz Iz]
+    const double Iw0 = Ix * p - Ixy * q - Ixz * r, Iw1 = -Ixy * p + Iy * q - Iyz * r,
+                 Iw2 = -Ixz * p - Iyz * q + Iz * r;
+    EXPECT_NEAR(f(3), q * Iw2 - r * Iw1, 1e-15);
+    EXPECT_NEAR(f(4), r * Iw0 - p * Iw2, 1e-15);
+    EXPECT_NEAR(f(5), p * Iw1 - q * Iw0, 1e-15);
+    // with q = 0 the pitch moment is the textbook one
+    x(state::q) = 0;
+    EXPECT_NEAR(model.forces(x, {}).rigidBody(4), (Ix - Iz) * p * r + Ixz * (p * p - r * r), 1e-15);
+    const Matrix6 M = massMatrix(c);
+    EXPECT_EQ(M(3, 4), -Ixy);
+    EXPECT_EQ(M(3, 5), -Ixz);
+    EXPECT_EQ(M(4, 5), -Iyz);
+}
