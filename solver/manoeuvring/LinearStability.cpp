@@ -1,10 +1,13 @@
 #include "solver/manoeuvring/LinearStability.hpp"
 
+#include "solver/manoeuvring/BracketedRoot.hpp"
 #include "solver/manoeuvring/ManoeuvringError.hpp"
 #include "solver/manoeuvring/Rk4.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <sstream>
 
 namespace freerun::manoeuvring {
 
@@ -35,51 +38,107 @@ const std::vector<std::string>& stateNames() {
     return names;
 }
 
-TrimState trimStraightLevel(const SubmarineModel& model, double speed, double depth) {
+TrimState trimStraightLevel(const SubmarineModel& model, double speed, double depth, double start) {
     if (!(speed > 0)) throw ManoeuvringError("trim: speed must be positive");
-    const bool direct = model.config().propulsion.kind == Propulsion::Kind::direct;
-    // unknowns: propulsion setting, δs, θ, w
-    auto build = [&](const Eigen::Vector4d& z, Eigen::VectorXd& x, Controls& c) {
-        x = straightState(std::sqrt(std::max(speed * speed - z(3) * z(3), 0.0)), depth);
-        x(state::theta) = z(2);
-        x(state::w) = z(3);
+    const Propulsion& prop = model.config().propulsion;
+    const bool direct = prop.kind == Propulsion::Kind::direct;
+    const double scale = std::max(1.0, model.weight() / model.config().mass);
+    const double tolerance = 1e-13 * scale; // of the accelerations, m/s² and rad/s²
+    // u = U cos θ, w = U sin θ: the speed is U and the depth stays (ż = 0) whatever θ
+    auto build = [&](double setting, const Eigen::Vector2d& z, Eigen::VectorXd& x, Controls& c) {
+        x = straightState(speed * std::cos(z(1)), depth);
+        x(state::theta) = z(1);
+        x(state::w) = speed * std::sin(z(1));
         c = Controls{};
-        (direct ? c.thrust : c.propellerRate) = z(0);
-        c.sternPlanes = z(1);
+        (direct ? c.thrust : c.propellerRate) = setting;
+        c.sternPlanes = z(0);
     };
-    auto residual = [&](const Eigen::Vector4d& z) {
+    // the propulsion setting that makes u̇ = 0 with δs and θ held: u̇ rises with the thrust
+    // (the mass matrix is positive definite) and the thrust with the rate, so a bracket
+    // holds the answer from any start
+    double setting = std::isfinite(start) ? start : (direct ? 0.0 : 1.0);
+    const double inf = std::numeric_limits<double>::infinity();
+    const double lower = direct ? -inf : 0.0;
+    // the largest rate: max_rate, else where a thrust table ends (it holds its last thrust
+    // beyond), else 1e4 rev/s for a KT curve (a propeller never turns that fast)
+    double upper = direct ? inf : prop.maxRate > 0 ? prop.maxRate : 1e4;
+    if (prop.kind == Propulsion::Kind::thrustTable && !(prop.maxRate > 0))
+        upper = prop.thrustTable.xMax();
+    const std::string at = "trim: no straight level trim at " + std::to_string(speed) + " m/s: ";
+    auto surgeSetting = [&](const Eigen::Vector2d& z) {
         Eigen::VectorXd x;
         Controls c;
-        build(z, x, c);
-        const Eigen::VectorXd dx = model.derivative(x, c);
-        return Eigen::Vector4d(dx(state::u), dx(state::w), dx(state::q), dx(state::z));
+        auto uDot = [&](double s) {
+            build(s, z, x, c);
+            return model.derivative(x, c)(state::u);
+        };
+        const auto root = risingRoot(uDot, setting, lower, upper, tolerance);
+        if (const auto* none = std::get_if<NoBracket>(&root)) {
+            std::ostringstream m;
+            m << at;
+            if (none->f > 0)
+                m << "with the propeller " << (direct ? "thrust at " : "rate at ") << none->x
+                  << (direct ? " N" : " rev/s")
+                  << " the vehicle still speeds up (du/dt = " << none->f
+                  << " m/s^2); its resistance (Xuu) must be negative";
+            else
+                m << "at the largest rate, "
+                  << (prop.maxRate > 0                             ? "max_rate "
+                      : prop.kind == Propulsion::Kind::thrustTable ? "the thrust table's last, "
+                                                                   : "")
+                  << none->x << " rev/s, the thrust "
+                  << prop.evaluate(none->x, 0, x(state::u), model.config().density).thrust
+                  << " N does not overcome the resistance (du/dt = " << none->f
+                  << " m/s^2): the thrust table or curve gives no more";
+            throw ManoeuvringError(m.str());
+        }
+        setting = std::get<BracketedRoot>(root).x; // the next solve starts here
+        return setting;
     };
-    // start: thrust from the straight-line drag alone, or n giving some thrust
-    Eigen::Vector4d z(direct ? 0.0 : 1.0, 0, 0, 0);
-    const double scale = std::max(1.0, model.weight() / model.config().mass);
+    auto residual = [&](const Eigen::Vector2d& z) {
+        Eigen::VectorXd x;
+        Controls c;
+        build(surgeSetting(z), z, x, c);
+        const Eigen::VectorXd dx = model.derivative(x, c);
+        return Eigen::Vector2d(dx(state::w), dx(state::q));
+    };
+    // Newton on (δs, θ) for ẇ = q̇ = 0, the step halved while it makes the residual larger
+    Eigen::Vector2d z(0, 0);
+    Eigen::Vector2d r = residual(z);
     TrimState t;
     for (int it = 1; it <= 50; ++it) {
-        const Eigen::Vector4d r = residual(z);
         t.iterations = it;
-        t.residual = r.cwiseAbs().maxCoeff();
-        if (t.residual < 1e-13 * scale) break;
-        Eigen::Matrix4d J;
-        for (int j = 0; j < 4; ++j) {
+        if (r.cwiseAbs().maxCoeff() < tolerance) break;
+        Eigen::Matrix2d J;
+        for (int j = 0; j < 2; ++j) {
             const double h = 1e-6 * std::max(1.0, std::abs(z(j)));
-            Eigen::Vector4d zp = z, zm = z;
+            Eigen::Vector2d zp = z, zm = z;
             zp(j) += h;
             zm(j) -= h;
             J.col(j) = (residual(zp) - residual(zm)) / (2 * h);
         }
-        // a deck without stern planes or propeller leaves J singular: solve in the least-
-        // squares sense so the other unknowns still trim
-        z -= J.completeOrthogonalDecomposition().solve(r);
+        // a deck without stern planes leaves J singular: solve in the least-squares sense
+        // so that θ still trims
+        const Eigen::Vector2d step = J.completeOrthogonalDecomposition().solve(r);
+        double lambda = 1;
+        Eigen::Vector2d next = z - step, rNext = residual(next);
+        for (int k = 0; k < 20 && !(rNext.norm() < r.norm()); ++k) {
+            lambda *= 0.5;
+            next = z - lambda * step;
+            rNext = residual(next);
+        }
+        z = next, r = rNext;
     }
+    Controls c;
+    build(surgeSetting(z), z, t.state, c);
+    t.controls = c;
+    const Eigen::VectorXd dx = model.derivative(t.state, c);
+    t.residual = std::max({std::abs(dx(state::u)), std::abs(dx(state::w)), std::abs(dx(state::q)),
+                           std::abs(dx(state::z))});
     // Newton stalls at rounding level; accept what is a millionth of the initial scale
     if (!(t.residual < 1e-10 * scale))
-        throw ManoeuvringError("trim: no straight level trim at " + std::to_string(speed) +
-                               " m/s (residual " + std::to_string(t.residual) + ")");
-    build(z, t.state, t.controls);
+        throw ManoeuvringError(at + "the pitch and stern planes do not balance (residual " +
+                               std::to_string(t.residual) + ")");
     return t;
 }
 

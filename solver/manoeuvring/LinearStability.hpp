@@ -10,6 +10,7 @@
 #include <Eigen/Dense>
 
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -25,9 +26,14 @@ struct TrimState {
     int iterations = 0;
 };
 
-/// Newton on (propulsion, δs, θ, w) with u = √(U² − w²); ManoeuvringError if it does not
-/// converge to 1e-10 (relative) in 50 iterations.
-TrimState trimStraightLevel(const SubmarineModel& model, double speed, double depth = 0);
+/// u = U cos θ, w = U sin θ (so the speed is U and ż = 0); Newton on (δs, θ) for ẇ = q̇ = 0
+/// with the step halved while it does not lower the residual; inside it, for each (δs, θ),
+/// the propulsion setting of u̇ = 0 by a bracketed root from `start` (rev/s or N; default
+/// 1 rev/s or 0 N), which converges from any start for a thrust rising with the rate.
+/// ManoeuvringError, saying why, when the thrust cannot balance the resistance (up to
+/// max_rate, or where the table ends) or the pitch does not converge to 1e-10 (relative).
+TrimState trimStraightLevel(const SubmarineModel& model, double speed, double depth = 0,
+                            double start = std::numeric_limits<double>::quiet_NaN());
 
 /// Central-difference Jacobian of f at x (step relStep·max(1, |x_i|) per entry).
 Eigen::MatrixXd numericalJacobian(const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& f,

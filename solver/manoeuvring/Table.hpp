@@ -31,6 +31,8 @@ public:
             const char* what = "table");
     double operator()(double x, double y) const;
     bool empty() const { return x_.empty(); }
+    /// The last point of the first axis (beyond it the table holds its edge values).
+    double xMax() const { return x_.back(); }
 
 private:
     std::vector<double> x_, y_;
