@@ -43,7 +43,7 @@ const char* manoeuvreUsage() {
 hydrodynamic coefficients (docs/manoeuvring.md)
 
 usage:
-  freerun manoeuvre DECK.yaml [--check]
+  freerun manoeuvre DECK.yaml [--check] [--set key.path=value ...]
 
 The deck (docs/manoeuvre-deck-reference.md) names the vehicle (a vehicle.yaml, or the
 vehicle inline) and lists the manoeuvres: acceleration, turning_circle, zigzag,
@@ -52,7 +52,9 @@ trim are checked before anything runs. Results go to output.directory (default: 
 next to the deck): <name>.csv per manoeuvre (<name>_<input>_step.csv per step response)
 and summary.json, and <name>.png drawn by postproc/plot_manoeuvre.py (output.plots; Python 3
 with matplotlib, FREERUN_PYTHON names the interpreter). --check validates the deck, the
-vehicle and the trims, prints what would run and writes nothing.
+vehicle and the trims, prints what would run and writes nothing. --set key.path=value
+overrides a deck key as for freerun run (e.g. --set manoeuvres.0.speed=2, or
+--set vehicle=other.yaml); a vehicle written inline is edited in the deck.
 
 exit codes: 0 success, 2 bad input (deck, vehicle, options), 3 a simulation failed
             (non-finite state: the manoeuvres before it are written, and summary.json
@@ -60,8 +62,9 @@ exit codes: 0 success, 2 bad input (deck, vehicle, options), 3 a simulation fail
 )";
 }
 
-int checkManoeuvreDeck(const std::string& deckFile, std::ostream& out) {
-    const manoeuvring::ManoeuvreDeck deck = manoeuvring::loadManoeuvreDeck(deckFile);
+int checkManoeuvreDeck(const std::string& deckFile, const std::vector<std::string>& overrides,
+                       std::ostream& out) {
+    const manoeuvring::ManoeuvreDeck deck = manoeuvring::loadManoeuvreDeck(deckFile, overrides);
     out << "freerun manoeuvre: case " << deck.name << ", vehicle " << deck.vehicle.name << " ("
         << deck.vehicleSource << ")\n";
     for (const auto& spec : deck.manoeuvres) out << "  " << spec.name << " (" << spec.type << ")\n";
@@ -69,11 +72,12 @@ int checkManoeuvreDeck(const std::string& deckFile, std::ostream& out) {
     return 0;
 }
 
-int runManoeuvreDeck(const std::string& deckFile, std::ostream& out) {
+int runManoeuvreDeck(const std::string& deckFile, const std::vector<std::string>& overrides,
+                     std::ostream& out) {
     using namespace freerun::manoeuvring;
     const auto start = std::chrono::steady_clock::now();
     // everything is validated (deck, vehicle, trims) before the output folder exists
-    const ManoeuvreDeck deck = loadManoeuvreDeck(deckFile);
+    const ManoeuvreDeck deck = loadManoeuvreDeck(deckFile, overrides);
     out << "freerun manoeuvre: case " << deck.name << ", vehicle " << deck.vehicle.name << ", "
         << deck.manoeuvres.size() << " manoeuvres, results in " << deck.outputDirectory.string()
         << "\n";

@@ -5,6 +5,7 @@
 #include <ostream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace freerun::app {
 
@@ -21,10 +22,13 @@ const char* manoeuvreUsage();
 /// written: exit code 2), runs each manoeuvre with a progress line on `out`, writes
 /// `<output.directory>/<name>.csv` and summary.json atomically. Returns 0; throws
 /// ManoeuvreFailed when a simulation fails.
-int runManoeuvreDeck(const std::string& deckFile, std::ostream& out);
+int runManoeuvreDeck(const std::string& deckFile, const std::vector<std::string>& overrides,
+                     std::ostream& out);
 
+/// `overrides`: "key.path=value" as `--set` gives them (io::Deck).
 /// `freerun manoeuvre DECK.yaml --check`: the same validation (deck, vehicle, trims), the
 /// manoeuvres listed on `out`, nothing written. Returns 0.
-int checkManoeuvreDeck(const std::string& deckFile, std::ostream& out);
+int checkManoeuvreDeck(const std::string& deckFile, const std::vector<std::string>& overrides,
+                       std::ostream& out);
 
 } // namespace freerun::app

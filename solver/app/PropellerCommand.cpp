@@ -49,7 +49,7 @@ const char* propellerUsage() {
     return R"(freerun propeller: a propeller from a blade description to a CAD solid (docs/propellers.md)
 
 usage:
-  freerun propeller DECK.yaml [--check]
+  freerun propeller DECK.yaml [--check] [--set key.path=value ...]
 
 The deck (docs/propeller-deck-reference.md) gives the propeller: a Wageningen B-series
 (blades, P/D, AE/A0) or a radial blade table (r/R, c/D, P/D, t/c, f/c, skew, rake) with
@@ -57,22 +57,25 @@ NACA 66 or NACA 4-digit sections, the hub and an optional duct. The blades are l
 through their sections and fused with the hub by Gmsh's OpenCASCADE kernel; results go to
 output.directory (default: results/ next to the deck): <case>.step, <case>.stl and
 summary.json (the geometry measured back from the blade, the solid's volume and checks).
---check validates the deck and prints the geometry; it writes nothing.
+--check validates the deck and prints the geometry; it writes nothing. --set key.path=value
+overrides a deck key as for freerun run (e.g. --set propeller.blade.pitch_ratio=1.2).
 
 exit codes: 0 success, 2 bad input (deck, blade table, hub or duct that does not fit)
 )";
 }
 
-int checkPropellerDeck(const std::string& deckFile, std::ostream& out) {
-    const io::PropellerDeck d = io::loadPropellerDeck(deckFile);
+int checkPropellerDeck(const std::string& deckFile, const std::vector<std::string>& overrides,
+                       std::ostream& out) {
+    const io::PropellerDeck d = io::loadPropellerDeck(deckFile, overrides);
     out << "propeller deck " << deckFile << ": valid\n";
     report(geometry(d.model), out);
     return 0;
 }
 
-int runPropellerDeck(const std::string& deckFile, std::ostream& out) {
+int runPropellerDeck(const std::string& deckFile, const std::vector<std::string>& overrides,
+                     std::ostream& out) {
     const auto start = std::chrono::steady_clock::now();
-    const io::PropellerDeck d = io::loadPropellerDeck(deckFile);
+    const io::PropellerDeck d = io::loadPropellerDeck(deckFile, overrides);
     io::Json summary;
     summary["case"] = d.name;
     summary["geometry"] = geometry(d.model);

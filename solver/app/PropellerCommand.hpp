@@ -5,6 +5,7 @@
 
 #include <ostream>
 #include <string>
+#include <vector>
 
 namespace freerun::app {
 
@@ -14,9 +15,11 @@ const char* propellerUsage();
 /// Validates the deck (io::DeckError before anything is written: exit code 2), builds the
 /// solid, writes <case>.step, <case>.stl and summary.json to output.directory (each
 /// atomically) and reports on `out`. Returns 0; mesh::MeshError when OpenCASCADE fails.
-int runPropellerDeck(const std::string& deckFile, std::ostream& out);
+int runPropellerDeck(const std::string& deckFile, const std::vector<std::string>& overrides,
+                     std::ostream& out);
 
 /// `--check`: the same validation and the geometry summary on `out`; nothing is written.
-int checkPropellerDeck(const std::string& deckFile, std::ostream& out);
+int checkPropellerDeck(const std::string& deckFile, const std::vector<std::string>& overrides,
+                       std::ostream& out);
 
 } // namespace freerun::app

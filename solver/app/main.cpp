@@ -58,8 +58,8 @@ usage:
                 [--set key.path=value ...]
   freerun gci --key KEY.PATH FINE/summary.json MEDIUM/summary.json COARSE/summary.json
   freerun shedding FORCES.csv [--lift COLUMN] [--drag COLUMN] [--from T] [--length L]
-  freerun manoeuvre DECK.yaml [--check]
-  freerun propeller DECK.yaml [--check]
+  freerun manoeuvre DECK.yaml [--check] [--set key.path=value ...]
+  freerun propeller DECK.yaml [--check] [--set key.path=value ...]
   freerun deck-reference          print the deck reference (docs/deck-reference.md)
   freerun manoeuvre-deck-reference  print docs/manoeuvre-deck-reference.md
   freerun propeller-deck-reference  print docs/propeller-deck-reference.md
@@ -332,23 +332,37 @@ int outOfMemory(const freerun::mesh::Communicator& world, const std::string& wha
     return 2;
 }
 
-/// `freerun NAME DECK.yaml [--check]` of a command with a deck of its own (manoeuvre,
-/// propeller): --help prints `usage`, --check validates only.
+/// `freerun NAME DECK.yaml [--check] [--set key.path=value ...]` of a command with a deck
+/// of its own (manoeuvre, propeller): --help prints `usage`, --check validates only, --set
+/// overrides a deck key as for `freerun run`.
 int deckCommand(const std::string& name, int argc, char** argv, const char* usage,
-                int (*run)(const std::string&, std::ostream&),
-                int (*check)(const std::string&, std::ostream&)) {
-    std::vector<std::string> args(argv + 2, argv + argc);
-    for (const auto& s : args)
+                int (*run)(const std::string&, const std::vector<std::string>&, std::ostream&),
+                int (*check)(const std::string&, const std::vector<std::string>&, std::ostream&)) {
+    const std::vector<std::string> all(argv + 2, argv + argc);
+    std::vector<std::string> args, overrides;
+    bool checkOnly = false;
+    for (std::size_t i = 0; i < all.size(); ++i) {
+        const std::string& s = all[i];
         if (s == "--help" || s == "-h") {
             std::cout << usage;
             return 0;
         }
-    const auto flag = std::find(args.begin(), args.end(), "--check");
-    const bool checkOnly = flag != args.end();
-    if (checkOnly) args.erase(flag);
+        if (s == "--check") {
+            checkOnly = true;
+        } else if (s == "--set") {
+            if (i + 1 >= all.size() || all[i + 1].empty())
+                throw UsageError("--set needs key.path=value");
+            overrides.push_back(all[++i]);
+        } else if (s.rfind("--set=", 0) == 0) {
+            overrides.push_back(s.substr(6));
+        } else {
+            args.push_back(s);
+        }
+    }
     if (args.size() != 1 || args[0].empty() || args[0][0] == '-')
-        throw UsageError("usage: freerun " + name + " DECK.yaml [--check]");
-    return checkOnly ? check(args[0], std::cout) : run(args[0], std::cout);
+        throw UsageError("usage: freerun " + name +
+                         " DECK.yaml [--check] [--set key.path=value ...]");
+    return checkOnly ? check(args[0], overrides, std::cout) : run(args[0], overrides, std::cout);
 }
 
 } // namespace

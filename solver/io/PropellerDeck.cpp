@@ -299,8 +299,9 @@ std::string propellerDeckReferenceMarkdown() {
     return md;
 }
 
-PropellerDeck loadPropellerDeck(const std::filesystem::path& file) {
-    const Deck deck = Deck::load(file, {}, propellerDeckSchema());
+PropellerDeck loadPropellerDeck(const std::filesystem::path& file,
+                                const std::vector<std::string>& overrides) {
+    const Deck deck = Deck::load(file, overrides, propellerDeckSchema());
     const DeckNode root = deck.root();
     PropellerDeck d;
     d.file = file;

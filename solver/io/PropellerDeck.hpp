@@ -49,6 +49,8 @@ struct PropellerDeck {
 /// Reads and validates a propeller deck. Throws DeckError: bad keys, values out of range,
 /// a blade row that cannot be used (at the row's line), a hub or duct that does not fit the
 /// blades (at the key).
-PropellerDeck loadPropellerDeck(const std::filesystem::path& file);
+/// `overrides`: "key.path=value" as `--set` gives them.
+PropellerDeck loadPropellerDeck(const std::filesystem::path& file,
+                                const std::vector<std::string>& overrides = {});
 
 } // namespace freerun::io

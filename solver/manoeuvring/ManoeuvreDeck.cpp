@@ -411,7 +411,8 @@ std::string manoeuvreDeckReferenceMarkdown() {
     return md;
 }
 
-ManoeuvreDeck loadManoeuvreDeck(const std::filesystem::path& file) {
+ManoeuvreDeck loadManoeuvreDeck(const std::filesystem::path& file,
+                                const std::vector<std::string>& overrides) {
     const std::string text = readFile(file);
     YAML::Node raw;
     std::string checked = text;
@@ -421,8 +422,17 @@ ManoeuvreDeck loadManoeuvreDeck(const std::filesystem::path& file) {
         raw = YAML::Node(); // Deck::parse reports the syntax error with its position
     }
     const bool inlineVehicle = raw.IsMap() && raw["vehicle"] && raw["vehicle"].IsMap();
-    if (inlineVehicle) checked = withoutInlineVehicle(text, raw);
-    const io::Deck deck = io::Deck::parse(checked, file, {}, manoeuvreDeckSchema());
+    if (inlineVehicle) {
+        checked = withoutInlineVehicle(text, raw);
+        // the schema sees the inline vehicle as a name: an override of it would be lost
+        for (const auto& o : overrides)
+            if (o.rfind("vehicle", 0) == 0 && (o.size() == 7 || o[7] == '.' || o[7] == '='))
+                throw io::DeckError(file.string(), 0, 0, "vehicle", "--set " + o,
+                                    "no override of a vehicle written inline in the deck (edit "
+                                    "it there, or name a vehicle file)",
+                                    "--set " + o);
+    }
+    const io::Deck deck = io::Deck::parse(checked, file, overrides, manoeuvreDeckSchema());
     const DeckNode root = deck.root();
 
     ManoeuvreDeck d;

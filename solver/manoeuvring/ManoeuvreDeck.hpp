@@ -59,7 +59,10 @@ struct ManoeuvreDeck {
 /// Reads and validates a manoeuvre deck and its vehicle, and checks that every manoeuvre
 /// that starts from a trim can be trimmed. Throws io::DeckError for the deck and
 /// ManoeuvringError (with the file and line) for the vehicle.
-ManoeuvreDeck loadManoeuvreDeck(const std::filesystem::path& file);
+/// `overrides`: "key.path=value" as `--set` gives them (io::Deck); a vehicle written inline
+/// in the deck takes none (io::DeckError naming the override).
+ManoeuvreDeck loadManoeuvreDeck(const std::filesystem::path& file,
+                                const std::vector<std::string>& overrides = {});
 
 /// What one manoeuvre produced: the histories to write (CSV name suffix → columns, rows),
 /// and its summary.json entry.

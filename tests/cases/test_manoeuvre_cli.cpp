@@ -301,3 +301,56 @@ TEST(ManoeuvreCli, FailedSimulationExitsThree) {
     EXPECT_TRUE(fs::exists(dir / "results" / "fine.csv"));
     EXPECT_FALSE(fs::exists(dir / "results" / "blows_up.csv"));
 }
+
+// `--set` on `freerun manoeuvre` as on `freerun run`: a deck key set on the command line
+// gives what the same value written in the deck gives; a bad value names the override and
+// writes nothing; an inline vehicle takes no override.
+TEST(ManoeuvreCli, SetOverridesADeckKeyAsInTheFile) {
+    const std::string vehicle = (kCase / "vehicle.yaml").string();
+    const std::string deck = "vehicle: " + vehicle +
+                             "\nmanoeuvres:\n  - {type: turning_circle, speed: 2.5, "
+                             "rudder_deg: 20}\noutput: {directory: out, plots: "
+                             "false}\n";
+    const fs::path set = freshDir("set"), file = freshDir("set-file");
+    std::ofstream(set / "deck.yaml") << deck;
+    std::string edited = deck;
+    edited.replace(edited.find("rudder_deg: 20"), 14, "rudder_deg: 15");
+    std::ofstream(file / "deck.yaml") << edited;
+    auto r = runFreerun("manoeuvre " + (set / "deck.yaml").string() +
+                        " --set manoeuvres.0.rudder_deg=15");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    r = runFreerun("manoeuvre " + (file / "deck.yaml").string());
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const io::Json a = freerun::testing::readJson(set / "out" / "summary.json"),
+                   b = freerun::testing::readJson(file / "out" / "summary.json");
+    const double d15 = metric(b, "turning_circle", "tactical_diameter_m");
+    EXPECT_EQ(metric(a, "turning_circle", "tactical_diameter_m"), d15);
+    // and it is not the 20 degree turn's
+    const fs::path plain = freshDir("set-plain");
+    std::ofstream(plain / "deck.yaml") << deck;
+    ASSERT_EQ(runFreerun("manoeuvre " + (plain / "deck.yaml").string()).exitCode, 0);
+    EXPECT_GT(std::abs(metric(freerun::testing::readJson(plain / "out" / "summary.json"),
+                              "turning_circle", "tactical_diameter_m") /
+                           d15 -
+                       1),
+              0.05);
+
+    const fs::path bad = freshDir("set-bad");
+    std::ofstream(bad / "deck.yaml") << deck;
+    r = runFreerun("manoeuvre " + (bad / "deck.yaml").string() +
+                   " --check --set manoeuvres.0.speed=fast");
+    EXPECT_EQ(r.exitCode, 2) << r.output;
+    EXPECT_NE(r.output.find("--set manoeuvres.0.speed=fast"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("not a number"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(bad / "out"));
+
+    const fs::path inl = freshDir("set-inline");
+    std::ofstream(inl / "deck.yaml")
+        << "vehicle:\n  name: x\n  length: 1\n  mass: 10\n  displaced_volume: neutral\n"
+           "  inertia: [1, 1, 1]\n  derivatives: {Xuu: -0.01}\n"
+           "manoeuvres:\n  - {type: acceleration, speed: 1}\noutput: {directory: out}\n";
+    r = runFreerun("manoeuvre " + (inl / "deck.yaml").string() + " --set vehicle.mass=12");
+    EXPECT_EQ(r.exitCode, 2) << r.output;
+    EXPECT_NE(r.output.find("no override of a vehicle written inline"), std::string::npos)
+        << r.output;
+}
