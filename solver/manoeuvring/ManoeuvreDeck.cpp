@@ -60,6 +60,29 @@ Field depthKeeping() {
                            "the trim angle.");
 }
 
+// the gains of DepthKeeping: δs = δs_trim + σ [k_θ (θ − θ_trim − θ_cmd) + k_q q],
+// θ_cmd = clamp(k_z (z − z0), ±θ_max)
+Field depthGains() {
+    using io::number;
+    using io::withDefault;
+    const DepthKeeping d;
+    return io::section(
+        "depth_gains",
+        io::mapOf({
+            withDefault("pitch", number("rad/rad").ge(0), io::formatNumber(d.kPitch),
+                        "k_θ: stern-plane angle per pitch error."),
+            withDefault("pitch_rate", number("s").ge(0), io::formatNumber(d.kPitchRate),
+                        "k_q: stern-plane angle per pitch rate (rad per rad/s)."),
+            withDefault("depth", number("rad/m").ge(0), io::formatNumber(d.kDepth),
+                        "k_z: pitch commanded per metre of depth error."),
+            withDefault("max_pitch_deg", number("deg").gt(0).le(60),
+                        io::formatNumber(d.maxPitch / kRad),
+                        "θ_max: the largest pitch commanded to regain depth."),
+        }),
+        "Gains of the depth keeping (used when depth_keeping is true): δs = δs_trim + σ [pitch "
+        "(θ − θ_trim − θ_cmd) + pitch_rate q], θ_cmd = clamp(depth (z − z0), ±max_pitch_deg).");
+}
+
 Schema buildSchema() {
     using io::number;
     using io::required;
@@ -89,7 +112,7 @@ Schema buildSchema() {
                 {speed(), required("rudder_deg", number("deg"), "Rudder angle."),
                  withDefault("heading_change_deg", number("deg").ge(450), "720",
                              "Heading change that ends the run."),
-                 depthKeeping()})},
+                 depthKeeping(), depthGains()})},
         {"zigzag",
          "Horizontal zig-zag δ/ψ (seed 000 §5.3): first and second overshoot, period, time to "
          "the first reversal.",
@@ -97,7 +120,7 @@ Schema buildSchema() {
                 {speed(), required("rudder_deg", number("deg").gt(0), "Rudder angle δ."),
                  required("check_heading_deg", number("deg").gt(0),
                           "Heading change ψ at which the rudder is reversed."),
-                 depthKeeping()})},
+                 depthKeeping(), depthGains()})},
         {"vertical_trapezoid",
          "Stern planes to stern_planes_deg until the pitch has changed by check_pitch_deg, "
          "then to stern_planes_after_deg (seed 000 §5.4): pitch and depth overshoots.",
@@ -237,6 +260,13 @@ ManoeuvreSpec readSpec(const DeckNode& n) {
         requireSteps(n["duration"], s.settings.endTime, s.settings.timeStep);
     }
     s.depth.enabled = n.has("depth_keeping") && n["depth_keeping"].flag();
+    if (n.has("depth_gains")) {
+        const DeckNode g = n["depth_gains"];
+        s.depth.kPitch = g["pitch"].number();
+        s.depth.kPitchRate = g["pitch_rate"].number();
+        s.depth.kDepth = g["depth"].number();
+        s.depth.maxPitch = g["max_pitch_deg"].number() * kRad;
+    }
     s.rudder = num("rudder_deg", kRad);
     s.planes = num("stern_planes_deg", kRad);
     s.planesAfter = num("stern_planes_after_deg", kRad);

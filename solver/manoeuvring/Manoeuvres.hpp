@@ -11,6 +11,7 @@
 #include "solver/manoeuvring/Simulation.hpp"
 
 #include <map>
+#include <numbers>
 #include <string>
 
 namespace freerun::manoeuvring {
@@ -25,10 +26,10 @@ using Metrics = std::map<std::string, double>;
 /// plane is stable, else by the sign of M_δs), else −1.
 struct DepthKeeping {
     bool enabled = false;
-    double kPitch = 2.0;      ///< rad/rad
-    double kPitchRate = 2.0;  ///< rad/(rad/s)
-    double kDepth = 0.05;     ///< rad/m
-    double maxPitch = 0.1745; ///< rad
+    double kPitch = 2.0;                           ///< rad/rad
+    double kPitchRate = 2.0;                       ///< rad/(rad/s)
+    double kDepth = 0.05;                          ///< rad/m
+    double maxPitch = 10 * std::numbers::pi / 180; ///< rad (10°)
 };
 
 struct ManoeuvreResult {

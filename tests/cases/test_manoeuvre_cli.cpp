@@ -354,3 +354,39 @@ TEST(ManoeuvreCli, SetOverridesADeckKeyAsInTheFile) {
     EXPECT_NE(r.output.find("no override of a vehicle written inline"), std::string::npos)
         << r.output;
 }
+
+// The depth keeping's gains in the deck: all zero, the planes stay at the trim angle, so the
+// turn is the one with depth_keeping false, bit for bit; the default gains hold the depth
+// far better; a negative gain is refused at its key.
+TEST(ManoeuvreCli, DepthGainsComeFromTheDeck) {
+    const std::string vehicle = (kCase / "vehicle.yaml").string();
+    auto turn = [&](const std::string& name, const std::string& extra) {
+        const fs::path dir = freshDir("gains-" + name);
+        std::ofstream(dir / "deck.yaml")
+            << "vehicle: " << vehicle
+            << "\nmanoeuvres:\n  - {type: turning_circle, speed: 2.5, rudder_deg: 20" << extra
+            << "}\noutput: {directory: out, plots: false}\n";
+        const auto r = runFreerun("manoeuvre " + (dir / "deck.yaml").string());
+        EXPECT_EQ(r.exitCode, 0) << r.output;
+        return metric(freerun::testing::readJson(dir / "out" / "summary.json"), "turning_circle",
+                      "depth_change_m");
+    };
+    const double zero =
+        turn("zero", ", depth_gains: {pitch: 0, pitch_rate: 0, depth: 0, max_pitch_deg: 10}");
+    const double off = turn("off", ", depth_keeping: false");
+    const double kept = turn("default", "");
+    EXPECT_EQ(zero, off);
+    EXPECT_GT(std::abs(off), 1.0);                  // m: the vehicle leaves its depth
+    EXPECT_LT(std::abs(kept), 0.2 * std::abs(off)); // and is held near it
+    std::printf("depth change in the 20 deg turn: %.3f m free, %.3f m kept\n", off, kept);
+
+    const fs::path bad = freshDir("gains-bad");
+    std::ofstream(bad / "deck.yaml") << "vehicle: " << vehicle
+                                     << "\nmanoeuvres:\n  - type: zigzag\n    speed: 2.5\n"
+                                        "    rudder_deg: 10\n    check_heading_deg: 10\n"
+                                        "    depth_gains: {pitch: -1}\n";
+    const auto r = runFreerun("manoeuvre " + (bad / "deck.yaml").string() + " --check");
+    EXPECT_EQ(r.exitCode, 2) << r.output;
+    EXPECT_NE(r.output.find("deck.yaml:7"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("manoeuvres.0.depth_gains.pitch"), std::string::npos) << r.output;
+}
