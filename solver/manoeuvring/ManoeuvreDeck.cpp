@@ -104,6 +104,24 @@ Schema buildSchema() {
                           "The propeller setting is that of straight level trim at this speed."),
                  io::optional("thrust", number("N").gt(0), "the trim's setting",
                               "Thrust held instead (direct-thrust vehicles).")})},
+        {"straight",
+         "Every control held, the propeller setting and the deflections, from straight level "
+         "motion at initial_speed (0: from rest) for the duration: final speed, time to 95 % "
+         "of the speed change, distance, depth, pitch and heading change, and the surge "
+         "acceleration left at the end (0 when the speed has settled).",
+         common(0.1, 600,
+                {io::optional("propeller_rate", number("rev/s").ge(0), "thrust is given",
+                              "Propeller rate held (a vehicle with a thrust table or an "
+                              "open-water curve); give this or thrust."),
+                 io::optional("thrust", number("N"), "propeller_rate is given",
+                              "Thrust held (a direct-thrust vehicle)."),
+                 withDefault("initial_speed", number("m/s").ge(0), "0",
+                             "Speed through the water at t = 0, straight and level; 0 starts "
+                             "from rest."),
+                 withDefault("depth", number("m"), "0", "Depth at t = 0."),
+                 withDefault("rudder_deg", number("deg"), "0", "Rudder angle held."),
+                 withDefault("stern_planes_deg", number("deg"), "0", "Stern-plane angle held."),
+                 withDefault("bow_planes_deg", number("deg"), "0", "Bow-plane angle held.")})},
         {"turning_circle",
          "Rudder step at t = 0 (rate limited), run until the heading has changed by "
          "heading_change_deg (seed 000 §5.2): advance, transfer, tactical and steady diameter, "
@@ -274,6 +292,11 @@ ManoeuvreSpec readSpec(const DeckNode& n) {
     s.checkHeading = num("check_heading_deg", kRad);
     s.checkPitch = num("check_pitch_deg", kRad);
     s.thrust = num("thrust");
+    s.propellerRate = num("propeller_rate");
+    s.bowPlanes = num("bow_planes_deg", kRad);
+    s.initialSpeed = num("initial_speed");
+    s.hasThrust = n.has("thrust");
+    s.hasRate = n.has("propeller_rate");
     s.initialDepth = num("depth");
     if (n.has("current")) s.current = n["current"].vec3();
     if (n.has("states")) s.states = n["states"].strings();
@@ -299,7 +322,8 @@ ManoeuvreSpec readSpec(const DeckNode& n) {
 }
 
 bool startsFromTrim(const ManoeuvreSpec& s) {
-    return s.type != "current_drift" && !(s.type == "acceleration" && s.thrust > 0);
+    return s.type != "current_drift" && s.type != "straight" &&
+           !(s.type == "acceleration" && s.thrust > 0);
 }
 
 io::Json metricsJson(const Metrics& m) {
@@ -390,6 +414,10 @@ std::string headline(const ManoeuvreSpec& s, const Metrics& m) {
         const char* unit;
     };
     static const std::map<std::string, std::vector<Shown>> shown{
+        {"straight",
+         {{"final speed", "final_speed_m_s", 3, "m/s"},
+          {"95 % at", "time_to_95pct_speed_s", 1, "s"},
+          {"depth change", "depth_change_m", 2, "m"}}},
         {"acceleration",
          {{"final speed", "final_speed_m_s", 3, "m/s"},
           {"95 % at", "time_to_95pct_speed_s", 1, "s"}}},
@@ -500,6 +528,19 @@ ManoeuvreDeck loadManoeuvreDeck(const std::filesystem::path& file,
             throw(item.has("name") ? item["name"] : item)
                 .error("a second manoeuvre named '" + s.name + "'",
                        "unique names (set `name` on one of them)");
+        if (s.type == "straight") {
+            // the setting the vehicle's propulsion takes: a thrust, or a rate
+            const bool direct = d.vehicle.propulsion.kind == Propulsion::Kind::direct;
+            const char* want = direct ? "thrust" : "propeller_rate";
+            const char* other = direct ? "propeller_rate" : "thrust";
+            if (item.has(other))
+                throw item[other].error(std::string(other) + " for a vehicle of " +
+                                            (direct ? "direct thrust" : "a rate-driven propeller"),
+                                        std::string(want) + " (the vehicle's propulsion)");
+            if (!item.has(want))
+                throw item.error("no propeller setting",
+                                 std::string(want) + " (the vehicle's propulsion takes it)");
+        }
         try {
             if (startsFromTrim(s)) {
                 const TrimState trim = trimStraightLevel(model, s.speed, s.initialDepth);
@@ -528,7 +569,12 @@ ManoeuvreOutcome runManoeuvre(const ManoeuvreDeck& deck, const ManoeuvreSpec& s)
         return out;
     }
     ManoeuvreResult r;
-    if (s.type == "acceleration") {
+    if (s.type == "straight") {
+        Commands c;
+        c.rudder = s.rudder, c.sternPlanes = s.planes, c.bowPlanes = s.bowPlanes;
+        c.propellerRate = s.propellerRate, c.thrust = s.thrust;
+        r = straightRun(model, c, s.initialSpeed, s.initialDepth, s.settings);
+    } else if (s.type == "acceleration") {
         Commands c;
         if (s.thrust > 0) {
             c.thrust = s.thrust;

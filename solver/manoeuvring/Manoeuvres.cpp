@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace freerun::manoeuvring {
@@ -96,6 +97,43 @@ ManoeuvreResult accelerationFromRest(const SubmarineModel& model, const Commands
     r.metrics["final_speed_m_s"] = u.back();
     r.metrics["time_to_95pct_speed_s"] = timeToFraction(times(r.history), u, 0.95);
     r.metrics["distance_m"] = r.history.back().state(state::x);
+    return r;
+}
+
+ManoeuvreResult straightRun(const SubmarineModel& model, const Commands& held, double initialSpeed,
+                            double depth, const SimulationSettings& settings) {
+    Sample s;
+    s.state = straightState(initialSpeed, depth);
+    // fixed controls: at their positions from the start, not ramped by the actuators
+    s.controls.rudder = held.rudder;
+    s.controls.sternPlanes = held.sternPlanes;
+    s.controls.bowPlanes = held.bowPlanes;
+    s.controls.propellerRate = held.propellerRate;
+    s.controls.thrust = held.thrust;
+    ManoeuvreResult r;
+    r.history = simulate(
+        model, s, [&](const Sample&) { return held; }, settings);
+    std::vector<double> speed;
+    for (const auto& x : r.history.samples) speed.push_back(x.state.segment<3>(state::u).norm());
+    const Sample& e = r.history.back();
+    const double change = speed.back() - speed.front();
+    double t95 = std::numeric_limits<double>::quiet_NaN(); // no change: no time to it
+    for (std::size_t i = 1; i < speed.size() && change != 0; ++i) {
+        const double a = (speed[i - 1] - speed.front()) / change,
+                     b = (speed[i] - speed.front()) / change;
+        if (b >= 0.95) {
+            const double t0 = r.history.samples[i - 1].t, t1 = r.history.samples[i].t;
+            t95 = b > a ? t0 + (0.95 - a) / (b - a) * (t1 - t0) : t1;
+            break;
+        }
+    }
+    r.metrics["final_speed_m_s"] = speed.back();
+    r.metrics["time_to_95pct_speed_s"] = t95;
+    r.metrics["distance_m"] = e.state.segment<2>(state::x).norm();
+    r.metrics["depth_change_m"] = e.state(state::z) - s.state(state::z);
+    r.metrics["final_pitch_deg"] = e.state(state::theta) * kDeg;
+    r.metrics["heading_change_deg"] = e.state(state::psi) * kDeg;
+    r.metrics["final_surge_acceleration_m_s2"] = model.derivative(e.state, e.controls)(state::u);
     return r;
 }
 

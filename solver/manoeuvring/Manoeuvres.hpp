@@ -42,6 +42,14 @@ struct ManoeuvreResult {
 ManoeuvreResult accelerationFromRest(const SubmarineModel& model, const Commands& propulsion,
                                      const SimulationSettings& settings);
 
+/// A straight run with every control held, the propeller setting (rate or thrust) and the
+/// deflections in `held` [rad], from straight level motion at `initialSpeed` [m/s] (0: from
+/// rest) at `depth` [m], for the settings' duration: the final speed, the time to 95 % of
+/// the speed change, the distance run, the depth, pitch and heading change, and the surge
+/// acceleration left at the end (about 0 once the speed has settled).
+ManoeuvreResult straightRun(const SubmarineModel& model, const Commands& held, double initialSpeed,
+                            double depth, const SimulationSettings& settings);
+
 /// Rudder step to `rudder` [rad] at t = 0 (rate limited) until the heading has changed by
 /// `headingChange` [rad] (≥ 450°): advance, transfer, tactical and steady diameter, steady
 /// speed, turn rate and drift angle (seed 000 §5.2).

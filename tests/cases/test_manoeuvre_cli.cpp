@@ -7,6 +7,7 @@
 
 #include "solver/io/Csv.hpp"
 #include "solver/io/Json.hpp"
+#include "solver/io/Schema.hpp"
 #include "solver/manoeuvring/HistoryOutput.hpp"
 #include "solver/manoeuvring/LinearStability.hpp"
 #include "solver/manoeuvring/Manoeuvres.hpp"
@@ -19,6 +20,7 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <tuple>
 
 namespace fs = std::filesystem;
 using namespace freerun;
@@ -389,4 +391,39 @@ TEST(ManoeuvreCli, DepthGainsComeFromTheDeck) {
     EXPECT_EQ(r.exitCode, 2) << r.output;
     EXPECT_NE(r.output.find("deck.yaml:7"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("manoeuvres.0.depth_gains.pitch"), std::string::npos) << r.output;
+}
+
+// The straight manoeuvre: seed 000's vehicle with the thrust of its 2.5 m/s trim held, from
+// 1 m/s, settles at 2.5 m/s; a rate given to its direct-thrust propulsion, or no setting at
+// all, is refused at the item.
+TEST(ManoeuvreCli, StraightRunSettlesAtTheTrimSpeed) {
+    const std::string vehicle = (kCase / "vehicle.yaml").string();
+    const SubmarineModel model(loadVehicle(vehicle));
+    const double thrust = trimStraightLevel(model, 2.5).controls.thrust;
+    const fs::path dir = freshDir("straight");
+    std::ofstream(dir / "deck.yaml")
+        << "vehicle: " << vehicle
+        << "\nmanoeuvres:\n  - {type: straight, thrust: " << io::formatNumber(thrust)
+        << ", initial_speed: 1, duration: 900}\n"
+           "output: {directory: out, plots: false}\n";
+    auto r = runFreerun("manoeuvre " + (dir / "deck.yaml").string());
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const io::Json s = freerun::testing::readJson(dir / "out" / "summary.json");
+    EXPECT_NEAR(metric(s, "straight", "final_speed_m_s"), 2.5, 1e-4);
+    EXPECT_LT(std::abs(metric(s, "straight", "final_surge_acceleration_m_s2")), 1e-5);
+    EXPECT_GT(metric(s, "straight", "time_to_95pct_speed_s"), 10);
+    for (const auto& [what, item, key] :
+         std::vector<std::tuple<std::string, std::string, std::string>>{
+             {"rate on a direct-thrust vehicle", "{type: straight, propeller_rate: 10}",
+              "manoeuvres.0.propeller_rate"},
+             {"no setting", "{type: straight, rudder_deg: 5}", "manoeuvres.0"}}) {
+        const fs::path bad = freshDir("straight-bad");
+        std::ofstream(bad / "deck.yaml") << "vehicle: " << vehicle << "\nmanoeuvres:\n  - " << item
+                                         << "\noutput: {directory: out}\n";
+        r = runFreerun("manoeuvre " + (bad / "deck.yaml").string());
+        EXPECT_EQ(r.exitCode, 2) << what << ": " << r.output;
+        EXPECT_NE(r.output.find("deck.yaml:3"), std::string::npos) << what << ": " << r.output;
+        EXPECT_NE(r.output.find(key), std::string::npos) << what << ": " << r.output;
+        EXPECT_FALSE(fs::exists(bad / "out")) << what;
+    }
 }

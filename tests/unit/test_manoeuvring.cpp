@@ -87,6 +87,31 @@ TEST(Manoeuvring, AccelerationFromRestTanh) {
     EXPECT_NEAR(r.metrics.at("distance_m"), U * tau * std::log(std::cosh(300 / tau)), 1e-3);
 }
 
+// A straight run with the thrust held from U0 = 0.5 m/s: with (m − X_u̇) u̇ = T − k u² the
+// speed is u = U tanh(t/τ + atanh(U0/U)), so 95 % of the change U − U0 is reached at
+// t = τ [atanh(u95/U) − atanh(U0/U)], u95 = U0 + 0.95 (U − U0).
+TEST(Manoeuvring, StraightRunFromASpeedFollowsTheTanh) {
+    const VehicleConfig c = linearSwayYawVehicle();
+    const SubmarineModel model(c);
+    const double h2 = 0.5 * c.density * c.length * c.length;
+    const double k = -h2 * c.derivatives["Xuu"], U = 2.0, U0 = 0.5;
+    const double massX = c.mass - h2 * c.length * c.derivatives["Xudot"];
+    Commands held;
+    held.thrust = k * U * U;
+    const ManoeuvreResult r = straightRun(model, held, U0, 10.0, {0.02, 300});
+    const double tau = massX / (k * U), u95 = U0 + 0.95 * (U - U0);
+    EXPECT_NEAR(r.metrics.at("final_speed_m_s"), U, 1e-6);
+    EXPECT_NEAR(r.metrics.at("time_to_95pct_speed_s"),
+                tau * (std::atanh(u95 / U) - std::atanh(U0 / U)), 1e-4 * tau);
+    // x = U τ [ln cosh(t/τ + a0) − ln cosh(a0)]
+    const double a0 = std::atanh(U0 / U);
+    EXPECT_NEAR(r.metrics.at("distance_m"),
+                U * tau * (std::log(std::cosh(300 / tau + a0)) - std::log(std::cosh(a0))), 1e-3);
+    EXPECT_NEAR(r.metrics.at("final_surge_acceleration_m_s2"), 0, 1e-9);
+    EXPECT_EQ(r.metrics.at("depth_change_m"), 0);
+    EXPECT_EQ(r.history.samples.front().state(state::z), 10.0);
+}
+
 // No controls, no current, neutral buoyancy, CG under CB: the large AUV of seed 000 at
 // trim goes straight at constant speed for ten minutes.
 TEST(Manoeuvring, StraightLineWithoutControls) {
