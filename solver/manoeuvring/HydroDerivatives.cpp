@@ -297,6 +297,33 @@ Vector6 HydroDerivatives::forces(const Vector6& nu, const Deflections& d, double
     return f;
 }
 
+Matrix6 HydroDerivatives::forceJacobian(const Vector6& nu, const Deflections& d, double density,
+                                        double length) const {
+    const std::vector<HydroTerm>& all = terms();
+    Matrix6 J = Matrix6::Zero();
+    for (std::size_t i = 0; i < all.size(); ++i) {
+        if (values_[i] == 0 || all[i].acceleration >= 0) continue;
+        const double c = values_[i] * 0.5 * density * std::pow(length, all[i].lengthPower);
+        const std::vector<Factor>& f = all[i].product;
+        for (std::size_t k = 0; k < f.size(); ++k) {
+            // d(factor k)/d(its velocity), the others as they are
+            const int velocity = static_cast<int>(f[k]) % 6;
+            double slope = 0;
+            if (f[k] <= Factor::r)
+                slope = 1;
+            else if (f[k] <= Factor::absR)
+                slope = nu(velocity) > 0 ? 1 : nu(velocity) < 0 ? -1 : 0;
+            else
+                continue; // a deflection: not a state
+            double rest = c * slope;
+            for (std::size_t m = 0; m < f.size(); ++m)
+                if (m != k) rest *= factorValue(f[m], nu, d);
+            J(all[i].equation, velocity) += rest;
+        }
+    }
+    return J;
+}
+
 Matrix6 HydroDerivatives::addedMass(double density, double length) const {
     const std::vector<HydroTerm>& all = terms();
     Matrix6 A = Matrix6::Zero();

@@ -91,6 +91,10 @@ public:
     /// The quasi-steady forces and moments [N, N m] of all terms at the body velocities
     /// ν = (u, v, w, p, q, r) through the water and the deflections.
     Vector6 forces(const Vector6& nu, const Deflections& d, double density, double length) const;
+    /// ∂forces/∂ν at ν: each term's product differentiated factor by factor (d|a|/da =
+    /// sign a, 0 at a = 0, as a central difference gives it).
+    Matrix6 forceJacobian(const Vector6& nu, const Deflections& d, double density,
+                          double length) const;
     /// M_A: the added masses made dimensional, M_A(i, j) multiplying ν̇_j in equation i.
     Matrix6 addedMass(double density, double length) const;
 

@@ -156,9 +156,76 @@ Eigen::MatrixXd numericalJacobian(const std::function<Eigen::VectorXd(const Eige
     return J;
 }
 
+namespace {
+Eigen::Matrix3d cross(const Eigen::Vector3d& a) { // cross(a) b = a × b
+    Eigen::Matrix3d S;
+    S << 0, -a.z(), a.y(), a.z(), 0, -a.x(), -a.y(), a.x(), 0;
+    return S;
+}
+} // namespace
+
+const std::vector<std::string>& dynamicStateNames() {
+    static const std::vector<std::string> names{"u", "v", "w", "p", "q", "r", "phi", "theta"};
+    return names;
+}
+
+Eigen::MatrixXd analyticStateMatrix(const SubmarineModel& model, const Eigen::VectorXd& x,
+                                    const Controls& c) {
+    const VehicleConfig& cfg = model.config();
+    if (!cfg.surfaces.empty() || cfg.crossFlow)
+        throw ManoeuvringError("analytic state matrix: the vehicle has lifting-surface tables "
+                               "or cross-flow strips; linearise() differentiates them");
+    const Vector6 nu = x.segment<6>(state::u);
+    const Eigen::Vector3d v = nu.head<3>(), w = nu.tail<3>();
+    const double phi = x(state::phi), theta = x(state::theta);
+    // forces on (ν, φ, θ): hydrodynamic, less the rigid-body velocity terms, plus the
+    // propeller's surge force and the hydrostatics
+    Eigen::Matrix<double, 6, 8> F = Eigen::Matrix<double, 6, 8>::Zero();
+    F.leftCols<6>() = cfg.derivatives.forceJacobian(nu, {c.rudder, c.sternPlanes, c.bowPlanes},
+                                                    cfg.density, cfg.length);
+    const double m = cfg.mass;
+    const Eigen::Matrix3d I = cfg.inertiaTensor();
+    const Eigen::Vector3d rG = cfg.cg, rB = cfg.cb;
+    Matrix6 C = Matrix6::Zero(); // ∂/∂ν of m(ω×v + ω×(ω×r_G)); ω×(Iω) + m r_G×(ω×v)
+    C.block<3, 3>(0, 0) = m * cross(w);
+    C.block<3, 3>(0, 3) = m * (-cross(v) - cross(w) * cross(rG) - cross(w.cross(rG)));
+    C.block<3, 3>(3, 0) = m * cross(rG) * cross(w);
+    C.block<3, 3>(3, 3) = cross(w) * I - cross(I * w) - m * cross(rG) * cross(v);
+    F.leftCols<6>() -= C;
+    if (cfg.propulsion.kind != Propulsion::Kind::direct) {
+        const double h = 1e-6 * std::max(1.0, std::abs(nu(0)));
+        auto X = [&](double u) {
+            return cfg.propulsion.evaluate(c.propellerRate, c.thrust, u, cfg.density).surgeForce;
+        };
+        F(0, 0) += (X(nu(0) + h) - X(nu(0) - h)) / (2 * h);
+    }
+    // hydrostatics: (W − B) d and (W r_G − B r_B) × d, d the earth's down in body axes
+    const double W = model.weight(), B = model.buoyancy();
+    const double sp = std::sin(phi), cp = std::cos(phi), st = std::sin(theta), ct = std::cos(theta);
+    const Eigen::Vector3d dPhi(0, ct * cp, -ct * sp), dTheta(-ct, -st * sp, -st * cp);
+    const Eigen::Vector3d arm = W * rG - B * rB;
+    F.block<3, 1>(0, 6) = (W - B) * dPhi;
+    F.block<3, 1>(0, 7) = (W - B) * dTheta;
+    F.block<3, 1>(3, 6) = arm.cross(dPhi);
+    F.block<3, 1>(3, 7) = arm.cross(dTheta);
+    Eigen::MatrixXd A = Eigen::MatrixXd::Zero(8, 8);
+    A.topRows<6>() = massMatrix(cfg).partialPivLu().solve(F);
+    // φ̇ = p + (q sin φ + r cos φ) tan θ, θ̇ = q cos φ − r sin φ
+    const double q = nu(4), r = nu(5), t = std::tan(theta);
+    A(6, 3) = 1;
+    A(6, 4) = sp * t;
+    A(6, 5) = cp * t;
+    A(6, 6) = (q * cp - r * sp) * t;
+    A(6, 7) = (q * sp + r * cp) / (ct * ct);
+    A(7, 4) = cp;
+    A(7, 5) = -sp;
+    A(7, 6) = -q * sp - r * cp;
+    return A;
+}
+
 LinearSystem linearise(const SubmarineModel& model, const TrimState& trim,
                        const std::vector<std::string>& states,
-                       const std::vector<std::string>& inputs) {
+                       const std::vector<std::string>& inputs, double relStep) {
     std::vector<int> idx;
     for (const auto& s : states) idx.push_back(stateIndex(s));
     Controls probe = trim.controls;
@@ -189,8 +256,8 @@ LinearSystem linearise(const SubmarineModel& model, const TrimState& trim,
         return select(model.derivative(trim.state, c));
     };
     LinearSystem sys;
-    sys.A = numericalJacobian(fState, x0);
-    sys.B = inputs.empty() ? Eigen::MatrixXd(n, 0) : numericalJacobian(fInput, u0);
+    sys.A = numericalJacobian(fState, x0, relStep);
+    sys.B = inputs.empty() ? Eigen::MatrixXd(n, 0) : numericalJacobian(fInput, u0, relStep);
     sys.states = states;
     sys.inputs = inputs;
     return sys;

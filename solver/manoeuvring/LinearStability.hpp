@@ -51,9 +51,23 @@ const std::vector<std::string>& stateNames();
 /// Linearises the model about `trim` on the states named (a subset of stateNames()) and
 /// the inputs named ("rudder", "stern_planes", "bow_planes", "thrust", "propeller_rate").
 /// The other states stay at their trim value. Unknown names throw ManoeuvringError.
+/// `relStep` as numericalJacobian's (a term a|a| at a = 0 has the central difference
+/// c h there, not its slope 0: a smaller step for a closer comparison).
 LinearSystem linearise(const SubmarineModel& model, const TrimState& trim,
                        const std::vector<std::string>& states,
-                       const std::vector<std::string>& inputs);
+                       const std::vector<std::string>& inputs, double relStep = 1e-6);
+
+/// ∂ẋ/∂x on (u, v, w, p, q, r, φ, θ) assembled from the derivatives rather than by
+/// differences: M⁻¹ times the Jacobians of the hydrodynamic terms (HydroDerivatives::
+/// forceJacobian), of the rigid-body terms, of the hydrostatics and of the propeller's
+/// surge force (its table or curve, by a central difference in u), and the Euler-angle
+/// kinematics. For vehicles without lifting-surface tables or cross-flow strips
+/// (ManoeuvringError otherwise: linearise() differentiates those).
+Eigen::MatrixXd analyticStateMatrix(const SubmarineModel& model, const Eigen::VectorXd& x,
+                                    const Controls& c);
+
+/// The states of analyticStateMatrix, in its order.
+const std::vector<std::string>& dynamicStateNames();
 
 enum class Stability { stable, marginal, unstable };
 
