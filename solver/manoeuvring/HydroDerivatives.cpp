@@ -24,39 +24,94 @@ struct Spec {
     const char* product;
 };
 constexpr Spec kX[] = {
-    {"Xuu", "u |u|"},       {"Xvv", "v v"},         {"Xww", "w w"},         {"Xpp", "p p"},
-    {"Xqq", "q q"},         {"Xrr", "r r"},         {"Xpr", "p r"},         {"Xvr", "v r"},
-    {"Xwq", "w q"},         {"Xvp", "v p"},         {"Xqds", "u q ds"},     {"Xqdb", "u q db"},
-    {"Xrdr", "u r dr"},     {"Xvdr", "u v dr"},     {"Xwds", "u w ds"},     {"Xwdb", "u w db"},
-    {"Xdrdr", "u u dr dr"}, {"Xdsds", "u u ds ds"}, {"Xdbdb", "u u db db"},
+    {"Xuu", "u |u|"},
+    {"Xvv", "v v"},
+    {"Xww", "w w"},
+    {"Xpp", "p p"},
+    {"Xqq", "q q"},
+    {"Xrr", "r r"},
+    {"Xpr", "p r"},
+    {"Xvr", "v r"},
+    {"Xwq", "w q"},
+    {"Xvp", "v p"},
+    {"Xqds", "u q ds"},
+    {"Xqdb", "u q db"},
+    {"Xrdr", "u r dr"},
+    {"Xvdr", "u v dr"},
+    {"Xwds", "u w ds"},
+    {"Xwdb", "u w db"},
+    {"Xdrdr", "u u dr dr"},
+    {"Xdsds", "u u ds ds"},
+    {"Xdbdb", "u u db db"},
+    // the propeller-loading terms, times η − 1: Feldman (1979) as Healey & Lienard (1993)
+    {"Xqdseta", "u q ds eta"},
+    {"Xwdseta", "u w ds eta"},
+    {"Xdsdseta", "u u ds ds eta"},
 };
 constexpr Spec kY[] = {
-    {"Y0", "u u"},     {"Yv", "u v"},     {"Yr", "u r"},     {"Yp", "u p"},  {"Yvav", "v |v|"},
-    {"Yvar", "v |r|"}, {"Yrar", "r |r|"}, {"Ypap", "p |p|"}, {"Yvq", "v q"}, {"Yvw", "v w"},
-    {"Ywp", "w p"},    {"Ywr", "w r"},    {"Ypq", "p q"},    {"Yqr", "q r"}, {"Ydr", "u |u| dr"},
+    {"Y0", "u u"},
+    {"Yv", "u v"},
+    {"Yr", "u r"},
+    {"Yp", "u p"},
+    {"Yvav", "v |v|"},
+    {"Yvar", "v |r|"},
+    {"Yrar", "r |r|"},
+    {"Ypap", "p |p|"},
+    {"Yvq", "v q"},
+    {"Yvw", "v w"},
+    {"Ywp", "w p"},
+    {"Ywr", "w r"},
+    {"Ypq", "p q"},
+    {"Yqr", "q r"},
+    {"Ydr", "u |u| dr"},
+    // times η − 1: Gertler & Hagen (1967)
+    {"Y0eta", "u u eta"},
+    {"Yveta", "u v eta"},
+    {"Yreta", "u r eta"},
+    {"Ydreta", "u |u| dr eta"},
 };
 constexpr Spec kZ[] = {
-    {"Z0", "u u"},     {"Zw", "u w"},  {"Zq", "u q"},       {"Zaw", "u |w|"},
-    {"Zwaw", "w |w|"}, {"Zww", "w w"}, {"Zqaq", "q |q|"},   {"Zwaq", "w |q|"},
-    {"Zvv", "v v"},    {"Zvp", "v p"}, {"Zvr", "v r"},      {"Zpp", "p p"},
-    {"Zrr", "r r"},    {"Zrp", "r p"}, {"Zds", "u |u| ds"}, {"Zdb", "u |u| db"},
+    {"Z0", "u u"},        {"Zw", "u w"},        {"Zq", "u q"},        {"Zaw", "u |w|"},
+    {"Zwaw", "w |w|"},    {"Zww", "w w"},       {"Zqaq", "q |q|"},    {"Zwaq", "w |q|"},
+    {"Zvv", "v v"},       {"Zvp", "v p"},       {"Zvr", "v r"},       {"Zpp", "p p"},
+    {"Zrr", "r r"},       {"Zrp", "r p"},       {"Zds", "u |u| ds"},  {"Zdb", "u |u| db"},
+    {"Z0eta", "u u eta"}, {"Zweta", "u w eta"}, {"Zqeta", "u q eta"}, {"Zdseta", "u |u| ds eta"},
 };
 constexpr Spec kK[] = {
-    {"K0", "u u"},     {"Kv", "u v"},  {"Kp", "u p"},       {"Kr", "u r"},  {"Kvav", "v |v|"},
-    {"Kpap", "p |p|"}, {"Kvq", "v q"}, {"Kvw", "v w"},      {"Kwp", "w p"}, {"Kwr", "w r"},
-    {"Kpq", "p q"},    {"Kqr", "q r"}, {"Kdr", "u |u| dr"},
+    {"K0", "u u"},       {"Kv", "u v"},        {"Kp", "u p"},        {"Kr", "u r"},
+    {"Kvav", "v |v|"},   {"Kpap", "p |p|"},    {"Kvq", "v q"},       {"Kvw", "v w"},
+    {"Kwp", "w p"},      {"Kwr", "w r"},       {"Kpq", "p q"},       {"Kqr", "q r"},
+    {"Kdr", "u |u| dr"}, {"K0eta", "u u eta"}, {"Kpeta", "u p eta"},
 };
 constexpr Spec kM[] = {
-    {"M0", "u u"},       {"Mw", "u w"},  {"Mq", "u q"},     {"Maw", "u |w|"},
-    {"Mwaw", "w |w|"},   {"Mww", "w w"}, {"Mqaq", "q |q|"}, {"Mwaq", "w |q|"},
-    {"Mawq", "|w| q"},   {"Mvv", "v v"}, {"Mvp", "v p"},    {"Mvr", "v r"},
-    {"Mpp", "p p"},      {"Mrr", "r r"}, {"Mrp", "r p"},    {"Mds", "u |u| ds"},
-    {"Mdb", "u |u| db"},
+    {"M0", "u u"},        {"Mw", "u w"},        {"Mq", "u q"},
+    {"Maw", "u |w|"},     {"Mwaw", "w |w|"},    {"Mww", "w w"},
+    {"Mqaq", "q |q|"},    {"Mwaq", "w |q|"},    {"Mawq", "|w| q"},
+    {"Mvv", "v v"},       {"Mvp", "v p"},       {"Mvr", "v r"},
+    {"Mpp", "p p"},       {"Mrr", "r r"},       {"Mrp", "r p"},
+    {"Mds", "u |u| ds"},  {"Mdb", "u |u| db"},  {"M0eta", "u u eta"},
+    {"Mweta", "u w eta"}, {"Mqeta", "u q eta"}, {"Mdseta", "u |u| ds eta"},
 };
 constexpr Spec kN[] = {
-    {"N0", "u u"},     {"Nv", "u v"},     {"Nr", "u r"},     {"Np", "u p"},  {"Nvav", "v |v|"},
-    {"Nvar", "v |r|"}, {"Navr", "|v| r"}, {"Nrar", "r |r|"}, {"Nvq", "v q"}, {"Nvw", "v w"},
-    {"Nwp", "w p"},    {"Nwr", "w r"},    {"Npq", "p q"},    {"Nqr", "q r"}, {"Ndr", "u |u| dr"},
+    {"N0", "u u"},
+    {"Nv", "u v"},
+    {"Nr", "u r"},
+    {"Np", "u p"},
+    {"Nvav", "v |v|"},
+    {"Nvar", "v |r|"},
+    {"Navr", "|v| r"},
+    {"Nrar", "r |r|"},
+    {"Nvq", "v q"},
+    {"Nvw", "v w"},
+    {"Nwp", "w p"},
+    {"Nwr", "w r"},
+    {"Npq", "p q"},
+    {"Nqr", "q r"},
+    {"Ndr", "u |u| dr"},
+    {"N0eta", "u u eta"},
+    {"Nveta", "u v eta"},
+    {"Nreta", "u r eta"},
+    {"Ndreta", "u |u| dr eta"},
 };
 
 constexpr const char* kEquations = "XYZKMN";
@@ -64,14 +119,14 @@ constexpr const char* kVelocities = "uvwpqr";
 
 Factor factorOf(const std::string& token) {
     static const std::unordered_map<std::string, Factor> table = {
-        {"u", Factor::u},         {"v", Factor::v},
-        {"w", Factor::w},         {"p", Factor::p},
-        {"q", Factor::q},         {"r", Factor::r},
-        {"|u|", Factor::absU},    {"|v|", Factor::absV},
-        {"|w|", Factor::absW},    {"|p|", Factor::absP},
-        {"|q|", Factor::absQ},    {"|r|", Factor::absR},
-        {"dr", Factor::rudder},   {"ds", Factor::sternPlanes},
-        {"db", Factor::bowPlanes}};
+        {"u", Factor::u},          {"v", Factor::v},
+        {"w", Factor::w},          {"p", Factor::p},
+        {"q", Factor::q},          {"r", Factor::r},
+        {"|u|", Factor::absU},     {"|v|", Factor::absV},
+        {"|w|", Factor::absW},     {"|p|", Factor::absP},
+        {"|q|", Factor::absQ},     {"|r|", Factor::absR},
+        {"dr", Factor::rudder},    {"ds", Factor::sternPlanes},
+        {"db", Factor::bowPlanes}, {"eta", Factor::etaMinusOne}};
     return table.at(token);
 }
 
@@ -82,7 +137,7 @@ bool angular(Factor f) {
 
 const char* symbol(Factor f) {
     static const char* const s[] = {"u",   "v",   "w",   "p",   "q",  "r",  "|u|", "|v|",
-                                    "|w|", "|p|", "|q|", "|r|", "δr", "δs", "δb"};
+                                    "|w|", "|p|", "|q|", "|r|", "δr", "δs", "δb",  "(η − 1)"};
     return s[static_cast<int>(f)];
 }
 
@@ -99,7 +154,10 @@ std::vector<std::string> tokens(std::string_view sub) {
     };
     while (i < sub.size()) {
         const std::string_view rest = sub.substr(i);
-        if (rest.size() >= 4 && velocity(rest[0]) && rest.substr(1, 3) == "dot") {
+        if (rest.size() >= 3 && rest.substr(0, 3) == "eta") {
+            out.emplace_back("eta");
+            i += 3;
+        } else if (rest.size() >= 4 && velocity(rest[0]) && rest.substr(1, 3) == "dot") {
             out.emplace_back(rest.substr(0, 4));
             i += 4;
         } else if (rest.size() >= 2 && rest[0] == 'd' &&
@@ -217,6 +275,8 @@ double factorValue(Factor f, const Vector6& nu, const Deflections& d) {
         return d.sternPlanes;
     case Factor::bowPlanes:
         return d.bowPlanes;
+    case Factor::etaMinusOne:
+        return d.etaMinusOne;
     }
     return 0;
 }
@@ -309,19 +369,35 @@ Matrix6 HydroDerivatives::forceJacobian(const Vector6& nu, const Deflections& d,
             // d(factor k)/d(its velocity), the others as they are
             const int velocity = static_cast<int>(f[k]) % 6;
             double slope = 0;
-            if (f[k] <= Factor::r)
+            int by = velocity;
+            if (f[k] <= Factor::r) {
                 slope = 1;
-            else if (f[k] <= Factor::absR)
+            } else if (f[k] <= Factor::absR) {
                 slope = nu(velocity) > 0 ? 1 : nu(velocity) < 0 ? -1 : 0;
-            else
+            } else if (f[k] == Factor::etaMinusOne) {
+                // η − 1 = u_c/u − 1 with u_c held: d/du = −u_c/u² = −(η − 1 + 1)/u
+                if (nu(0) == 0) continue;
+                slope = -(d.etaMinusOne + 1) / nu(0);
+                by = 0;
+            } else {
                 continue; // a deflection: not a state
+            }
             double rest = c * slope;
             for (std::size_t m = 0; m < f.size(); ++m)
                 if (m != k) rest *= factorValue(f[m], nu, d);
-            J(all[i].equation, velocity) += rest;
+            J(all[i].equation, by) += rest;
         }
     }
     return J;
+}
+
+bool HydroDerivatives::hasEtaTerms() const {
+    const std::vector<HydroTerm>& all = terms();
+    for (std::size_t i = 0; i < all.size(); ++i)
+        if (values_[i] != 0 && std::find(all[i].product.begin(), all[i].product.end(),
+                                         Factor::etaMinusOne) != all[i].product.end())
+            return true;
+    return false;
 }
 
 Matrix6 HydroDerivatives::addedMass(double density, double length) const {

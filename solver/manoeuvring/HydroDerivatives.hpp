@@ -11,7 +11,8 @@
 //
 // Names in decks are the subscripts written without primes or separators: "Yv" is Y'_v
 // (times u v), "Yvq" is Y'_vq (v q), "Yvav" is Y'_v|v|, "Xqds" is X'_qδs (u q δs),
-// "Xdrdr" is X'_δrδr, "Zds" is Z'_δs, "Kvdot" is K'_v̇, "Z0" is Z'_* (u²). The factors
+// "Xdrdr" is X'_δrδr, "Zds" is Z'_δs, "Kvdot" is K'_v̇, "Z0" is Z'_* (u²), "Zweta" is
+// Z'_wη (u w (η − 1)), "Z0eta" Z'_*η (u² (η − 1)). The factors
 // of a product may come in any order ("Zpr" is "Zrp"). A deck gives any subset: missing
 // derivatives are zero, an unknown name throws UnknownCoefficientError.
 
@@ -45,7 +46,8 @@ enum class Factor : std::uint8_t {
     absR,
     rudder,
     sternPlanes,
-    bowPlanes
+    bowPlanes,
+    etaMinusOne ///< the propeller loading η − 1, η = u_c / u (Gertler & Hagen 1967)
 };
 
 /// One derivative: the term of equation X … N it belongs to.
@@ -58,9 +60,12 @@ struct HydroTerm {
     std::string formula;         ///< "½ρL⁴ Y'vq v q", for docs and messages
 };
 
-/// The deflections the control terms multiply [rad].
+/// The deflections the control terms multiply [rad], and the propeller loading η − 1 of
+/// the η terms: η = u_c / u with u_c the command speed, the steady straight speed of the
+/// propeller setting (SubmarineModel::etaMinusOne), so they vanish at that speed.
 struct Deflections {
     double rudder = 0, sternPlanes = 0, bowPlanes = 0;
+    double etaMinusOne = 0;
 };
 
 class HydroDerivatives {
@@ -97,6 +102,8 @@ public:
                           double length) const;
     /// M_A: the added masses made dimensional, M_A(i, j) multiplying ν̇_j in equation i.
     Matrix6 addedMass(double density, double length) const;
+    /// Whether any η term is non-zero (the model then works out the command speed).
+    bool hasEtaTerms() const;
 
 private:
     std::vector<double> values_;

@@ -1,5 +1,6 @@
 #include "solver/manoeuvring/SubmarineModel.hpp"
 
+#include "solver/manoeuvring/BracketedRoot.hpp"
 #include "solver/manoeuvring/ManoeuvringError.hpp"
 
 #include <cmath>
@@ -113,7 +114,37 @@ SubmarineModel::SubmarineModel(VehicleConfig config, Eigen::Vector3d current)
     : config_(std::move(config)), current_(current) {
     config_.validate();
     mass_ = manoeuvring::massMatrix(config_);
+    hasEta_ = config_.derivatives.hasEtaTerms();
     massLu_.compute(mass_);
+}
+
+double SubmarineModel::commandSpeed(const Controls& c) const {
+    if (c.propellerRate == cachedRate_ && c.thrust == cachedThrust_) return cachedSpeed_;
+    // the surge force of straight level motion at U: the hull's X (no η: at zero
+    // deflections no η term of X is left) and the propeller's; it falls as U grows
+    auto minusX = [&](double U) {
+        Vector6 nu = Vector6::Zero();
+        nu(0) = U;
+        return -(
+            config_.derivatives.forces(nu, {}, config_.density, config_.length)(0) +
+            config_.propulsion.evaluate(c.propellerRate, c.thrust, U, config_.density).surgeForce);
+    };
+    const double scale = config_.mass * std::max(1.0, config_.gravity);
+    const auto root =
+        risingRoot(minusX, cachedSpeed_ > 0 ? cachedSpeed_ : 1.0, 0.0, 1e3, 1e-13 * scale);
+    double speed = 0; // pulled astern or not at all: no ahead command speed
+    if (const auto* r = std::get_if<BracketedRoot>(&root))
+        speed = r->x;
+    else if (std::get<NoBracket>(root).f < 0)
+        speed = 1e3; // the setting outruns 1 km/s
+    cachedRate_ = c.propellerRate, cachedThrust_ = c.thrust, cachedSpeed_ = speed;
+    return speed;
+}
+
+double SubmarineModel::etaMinusOne(const Eigen::VectorXd& x, const Controls& c) const {
+    const double u = x(state::u);
+    if (!hasEta_ || std::abs(u) < 1e-6) return 0;
+    return commandSpeed(c) / u - 1;
 }
 
 Eigen::Matrix3d SubmarineModel::rotation(double phi, double theta, double psi) {
@@ -132,8 +163,9 @@ ForceBreakdown SubmarineModel::forces(const Eigen::VectorXd& x, const Controls& 
     const Vector6 nu = x.segment<6>(state::u);
     const Eigen::Vector3d vel = nu.head<3>(), omega = nu.tail<3>();
     ForceBreakdown f;
-    f.hydrodynamic = config_.derivatives.forces(nu, {c.rudder, c.sternPlanes, c.bowPlanes},
-                                                config_.density, config_.length);
+    f.hydrodynamic =
+        config_.derivatives.forces(nu, {c.rudder, c.sternPlanes, c.bowPlanes, etaMinusOne(x, c)},
+                                   config_.density, config_.length);
     f.hydrostatic = hydrostaticForces(weight(), buoyancy(), config_.cg, config_.cb, x(state::phi),
                                       x(state::theta));
     f.propeller = config_.propulsion.evaluate(c.propellerRate, c.thrust, nu(0), config_.density);

@@ -26,6 +26,7 @@
 
 #include <Eigen/Dense>
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -98,6 +99,13 @@ public:
     void setCurrent(const Eigen::Vector3d& current) { current_ = current; }
     /// M_RB − M_A [kg, kg·m, kg·m²].
     const Matrix6& massMatrix() const { return mass_; }
+    /// η − 1 of the η terms at the state: η = u_c / u, u_c = commandSpeed(c); 0 when the
+    /// vehicle has no η term or |u| < 1e-6 m/s (from rest: those terms are u (u_c − u)…).
+    double etaMinusOne(const Eigen::VectorXd& x, const Controls& c) const;
+    /// u_c: the speed of straight level motion at which the propeller setting's surge force
+    /// balances the resistance (deflections zero; 0 for a setting that pulls astern),
+    /// found by a bracketed root and kept for the last setting asked.
+    double commandSpeed(const Controls& c) const;
     double weight() const { return config_.mass * config_.gravity; }
     double buoyancy() const { return config_.density * config_.gravity * config_.displacedVolume; }
 
@@ -107,6 +115,9 @@ public:
     Eigen::Vector3d groundVelocity(const Eigen::VectorXd& x) const;
 
 private:
+    bool hasEta_ = false;
+    mutable double cachedRate_ = std::numeric_limits<double>::quiet_NaN(), cachedThrust_ = 0,
+                   cachedSpeed_ = 0;
     VehicleConfig config_;
     Eigen::Vector3d current_;
     Matrix6 mass_;

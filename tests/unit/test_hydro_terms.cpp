@@ -5,6 +5,7 @@
 // rigid-body terms; and the deck's errors for a term given twice and a mass matrix that
 // is not positive definite.
 #include "solver/manoeuvring/HydroDerivatives.hpp"
+#include "solver/manoeuvring/LinearStability.hpp"
 #include "solver/manoeuvring/ManoeuvringError.hpp"
 #include "solver/manoeuvring/SubmarineModel.hpp"
 #include "solver/manoeuvring/VehicleDeck.hpp"
@@ -21,7 +22,7 @@ namespace {
 // one state with every velocity, rate and deflection non-zero and distinct
 constexpr double rho = 1000, L = 2;
 constexpr double u = 1.3, v = 0.21, w = -0.17, p = 0.05, q = -0.043, r = 0.071;
-constexpr double dr = 0.1, ds = -0.06, db = 0.08;
+constexpr double dr = 0.1, ds = -0.06, db = 0.08, eta1 = 0.15; // η − 1
 const double h2 = 0.5 * rho * L * L, h3 = h2 * L, h4 = h3 * L, h5 = h4 * L;
 
 struct Expected {
@@ -34,7 +35,7 @@ struct Expected {
 const std::vector<Expected>& handValues() {
     const double au = std::abs(u), av = std::abs(v), aw = std::abs(w), ap = std::abs(p),
                  aq = std::abs(q), ar = std::abs(r);
-    static const std::vector<Expected> e = {
+    static const std::vector<Expected> table = {
         // X
         {"Xuu", 0, h2 * u * au},
         {"Xvv", 0, h2 * v * v},
@@ -55,6 +56,9 @@ const std::vector<Expected>& handValues() {
         {"Xdrdr", 0, h2 * u * u * dr * dr},
         {"Xdsds", 0, h2 * u * u * ds * ds},
         {"Xdbdb", 0, h2 * u * u * db * db},
+        {"Xqdseta", 0, h3 * u * q * ds * eta1},
+        {"Xwdseta", 0, h2 * u * w * ds * eta1},
+        {"Xdsdseta", 0, h2 * u * u * ds * ds * eta1},
         // Y
         {"Y0", 1, h2 * u * u},
         {"Yv", 1, h2 * u * v},
@@ -71,6 +75,10 @@ const std::vector<Expected>& handValues() {
         {"Ypq", 1, h4 * p * q},
         {"Yqr", 1, h4 * q * r},
         {"Ydr", 1, h2 * u * au * dr},
+        {"Y0eta", 1, h2 * u * u * eta1},
+        {"Yveta", 1, h2 * u * v * eta1},
+        {"Yreta", 1, h3 * u * r * eta1},
+        {"Ydreta", 1, h2 * u * au * dr * eta1},
         // Z
         {"Z0", 2, h2 * u * u},
         {"Zw", 2, h2 * u * w},
@@ -88,6 +96,10 @@ const std::vector<Expected>& handValues() {
         {"Zrp", 2, h4 * r * p},
         {"Zds", 2, h2 * u * au * ds},
         {"Zdb", 2, h2 * u * au * db},
+        {"Z0eta", 2, h2 * u * u * eta1},
+        {"Zweta", 2, h2 * u * w * eta1},
+        {"Zqeta", 2, h3 * u * q * eta1},
+        {"Zdseta", 2, h2 * u * au * ds * eta1},
         // K
         {"K0", 3, h3 * u * u},
         {"Kv", 3, h3 * u * v},
@@ -102,6 +114,8 @@ const std::vector<Expected>& handValues() {
         {"Kpq", 3, h5 * p * q},
         {"Kqr", 3, h5 * q * r},
         {"Kdr", 3, h3 * u * au * dr},
+        {"K0eta", 3, h3 * u * u * eta1},
+        {"Kpeta", 3, h4 * u * p * eta1},
         // M
         {"M0", 4, h3 * u * u},
         {"Mw", 4, h3 * u * w},
@@ -120,6 +134,10 @@ const std::vector<Expected>& handValues() {
         {"Mrp", 4, h5 * r * p},
         {"Mds", 4, h3 * u * au * ds},
         {"Mdb", 4, h3 * u * au * db},
+        {"M0eta", 4, h3 * u * u * eta1},
+        {"Mweta", 4, h3 * u * w * eta1},
+        {"Mqeta", 4, h4 * u * q * eta1},
+        {"Mdseta", 4, h3 * u * au * ds * eta1},
         // N
         {"N0", 5, h3 * u * u},
         {"Nv", 5, h3 * u * v},
@@ -136,8 +154,12 @@ const std::vector<Expected>& handValues() {
         {"Npq", 5, h5 * p * q},
         {"Nqr", 5, h5 * q * r},
         {"Ndr", 5, h3 * u * au * dr},
+        {"N0eta", 5, h3 * u * u * eta1},
+        {"Nveta", 5, h3 * u * v * eta1},
+        {"Nreta", 5, h4 * u * r * eta1},
+        {"Ndreta", 5, h3 * u * au * dr * eta1},
     };
-    return e;
+    return table;
 }
 
 Vector6 velocities() {
@@ -153,7 +175,7 @@ TEST(HydroTerms, EveryQuasiSteadyTermGivesItsHandComputedForce) {
     for (const Expected& e : handValues()) {
         HydroDerivatives d;
         d[e.name] = 1;
-        const Vector6 f = d.forces(velocities(), {dr, ds, db}, rho, L);
+        const Vector6 f = d.forces(velocities(), {dr, ds, db, eta1}, rho, L);
         for (int i = 0; i < 6; ++i)
             EXPECT_NEAR(f(i), i == e.equation ? e.force : 0.0, 1e-12 * std::abs(e.force))
                 << e.name << ", equation " << i;
@@ -176,7 +198,7 @@ TEST(HydroTerms, TermsAddUpLinearly) {
         expected(e.equation) += c * e.force;
         c = -1.3 * c + 0.01; // distinct values of both signs
     }
-    const Vector6 f = d.forces(velocities(), {dr, ds, db}, rho, L);
+    const Vector6 f = d.forces(velocities(), {dr, ds, db, eta1}, rho, L);
     for (int i = 0; i < 6; ++i) EXPECT_NEAR(f(i), expected(i), 1e-12 * expected.norm());
 }
 
@@ -200,7 +222,7 @@ TEST(HydroTerms, AddedMassesFillTheWholeMatrix) {
     one["Npdot"] = 0.0005;
     EXPECT_DOUBLE_EQ(one.addedMass(rho, L)(3, 1), -0.002 * h4);
     EXPECT_DOUBLE_EQ(one.addedMass(rho, L)(5, 3), 0.0005 * h5);
-    EXPECT_EQ(one.forces(velocities(), {dr, ds, db}, rho, L), Vector6::Zero()); // not forces
+    EXPECT_EQ(one.forces(velocities(), {dr, ds, db, eta1}, rho, L), Vector6::Zero()); // not forces
     EXPECT_EQ(HydroDerivatives::names().size(), handValues().size() + 36);
 }
 
@@ -208,6 +230,7 @@ TEST(HydroTerms, EitherOrderOfAProductNamesOneTerm) {
     EXPECT_EQ(HydroDerivatives::index("Zpr"), HydroDerivatives::index("Zrp"));
     EXPECT_EQ(HydroDerivatives::index("Xdrv"), HydroDerivatives::index("Xvdr"));
     EXPECT_EQ(HydroDerivatives::index("Kqp"), HydroDerivatives::index("Kpq"));
+    EXPECT_EQ(HydroDerivatives::index("Zetaw"), HydroDerivatives::index("Zweta"));
     EXPECT_NE(HydroDerivatives::index("Mawq"), HydroDerivatives::index("Mwaq")); // |w|q, w|q|
     HydroDerivatives d;
     d["Xrp"] = 2;
@@ -279,4 +302,29 @@ TEST(HydroTerms, ProductsOfInertiaEnterTheRigidBodyTerms) {
     EXPECT_EQ(M(3, 4), -Ixy);
     EXPECT_EQ(M(3, 5), -Ixz);
     EXPECT_EQ(M(4, 5), -Iyz);
+}
+
+// η = u_c / u with u_c the command speed of the propeller setting: for seed 000's vehicle
+// (neutral, symmetric: its trim needs no planes) the setting of the 2.5 m/s trim commands
+// 2.5 m/s, so the η terms vanish there and act when the speed falls (η − 1 = 0.25 at 2 m/s)
+TEST(HydroTerms, EtaTermsVanishAtTheCommandSpeed) {
+    VehicleConfig c = loadVehicle(FREERUN_SOURCE_DIR "/cases/manoeuvre-large-auv/vehicle.yaml");
+    c.derivatives["Nreta"] = -0.003;
+    const SubmarineModel model(c);
+    const TrimState trim = trimStraightLevel(model, 2.5);
+    EXPECT_NEAR(model.commandSpeed(trim.controls), 2.5, 1e-10);
+    EXPECT_NEAR(model.etaMinusOne(trim.state, trim.controls), 0, 1e-10);
+    Eigen::VectorXd slower = trim.state;
+    slower(state::u) = 2.0;
+    EXPECT_NEAR(model.etaMinusOne(slower, trim.controls), 0.25, 1e-10);
+    // the η term's yaw moment at 2 m/s turning at 0.05 rad/s: ½ρL⁴ N'rη u r (η − 1)
+    slower(state::r) = 0.05;
+    VehicleConfig without = c;
+    without.derivatives["Nreta"] = 0;
+    const double withEta = model.forces(slower, trim.controls).hydrodynamic(5);
+    const double plain = SubmarineModel(without).forces(slower, trim.controls).hydrodynamic(5);
+    const double h4 = 0.5 * c.density * std::pow(c.length, 4);
+    EXPECT_NEAR(withEta - plain, h4 * -0.003 * 2.0 * 0.05 * 0.25, 1e-9 * std::abs(plain));
+    // without any η term nothing is worked out
+    EXPECT_EQ(SubmarineModel(without).etaMinusOne(slower, trim.controls), 0);
 }

@@ -317,7 +317,7 @@ TEST(Manoeuvring, UnknownCoefficientNamesItself) {
     EXPECT_EQ(d["Yv"], -0.02);
     EXPECT_EQ(d["Ndr"], 0.01);
     EXPECT_EQ(d["Nv"], 0.0);                           // missing: zero
-    EXPECT_EQ(HydroDerivatives::names().size(), 131u); // 95 quasi-steady, 36 added masses
+    EXPECT_EQ(HydroDerivatives::names().size(), 152u); // 116 quasi-steady, 36 added masses
 }
 
 TEST(Manoeuvring, DeckErrorsNameLineAndKey) {
