@@ -83,6 +83,35 @@ Field depthGains() {
         "(θ − θ_trim − θ_cmd) + pitch_rate q], θ_cmd = clamp(depth (z − z0), ±max_pitch_deg).");
 }
 
+// A given first state instead of the trim (StartState)
+Field startState() {
+    using io::number;
+    using io::withDefault;
+    return io::optional(
+        "start",
+        io::mapOf({
+            io::required("u", number("m/s").gt(0), "Surge velocity through the water."),
+            withDefault("v", number("m/s"), "0", "Sway velocity."),
+            withDefault("w", number("m/s"), "0", "Heave velocity."),
+            withDefault("p_deg_s", number("deg/s"), "0", "Roll rate."),
+            withDefault("q_deg_s", number("deg/s"), "0", "Pitch rate."),
+            withDefault("r_deg_s", number("deg/s"), "0", "Yaw rate."),
+            withDefault("roll_deg", number("deg"), "0", "Roll angle."),
+            withDefault("pitch_deg", number("deg").gt(-80).lt(80), "0", "Pitch angle."),
+            withDefault("depth", number("m"), "0", "Depth."),
+            io::optional("propeller_rate", number("rev/s").ge(0), "thrust is given",
+                         "Propeller rate held (a rate-driven propulsion); give this or thrust."),
+            io::optional("thrust", number("N"), "propeller_rate is given",
+                         "Thrust held (a direct-thrust vehicle)."),
+            withDefault("stern_planes_deg", number("deg"), "0",
+                        "Stern-plane angle held; depth keeping and the planes' commands act "
+                        "about it."),
+        }),
+        "the straight level trim at speed",
+        "A given first state instead of the straight level trim, with the propeller setting "
+        "held; `speed` is then the reference speed of the metrics.");
+}
+
 Schema buildSchema() {
     using io::number;
     using io::required;
@@ -130,7 +159,7 @@ Schema buildSchema() {
                 {speed(), required("rudder_deg", number("deg"), "Rudder angle."),
                  withDefault("heading_change_deg", number("deg").ge(450), "720",
                              "Heading change that ends the run."),
-                 depthKeeping(), depthGains()})},
+                 depthKeeping(), depthGains(), startState()})},
         {"zigzag",
          "Horizontal zig-zag δ/ψ (seed 000 §5.3): first and second overshoot, period, time to "
          "the first reversal.",
@@ -138,7 +167,7 @@ Schema buildSchema() {
                 {speed(), required("rudder_deg", number("deg").gt(0), "Rudder angle δ."),
                  required("check_heading_deg", number("deg").gt(0),
                           "Heading change ψ at which the rudder is reversed."),
-                 depthKeeping(), depthGains()})},
+                 depthKeeping(), depthGains(), startState()})},
         {"vertical_trapezoid",
          "Stern planes to stern_planes_deg until the pitch has changed by check_pitch_deg, "
          "then to stern_planes_after_deg (seed 000 §5.4): pitch and depth overshoots.",
@@ -151,14 +180,16 @@ Schema buildSchema() {
                           "Pitch change at which the planes go to stern_planes_after_deg."),
                  withDefault("stern_planes_after_deg", number("deg"), "0",
                              "Deflection after the check (−stern_planes_deg for the "
-                             "overshoot manoeuvre).")})},
+                             "overshoot manoeuvre)."),
+                 startState()})},
         {"space_spiral",
          "Rudder and stern planes held (seed 000 §5.5): over the last full turn, horizontal "
          "diameter, depth change and period.",
          common(0.05, 600,
                 {speed(), required("rudder_deg", number("deg"), "Rudder angle."),
                  required("stern_planes_deg", number("deg"),
-                          "Stern-plane deflection from the trim angle.")})},
+                          "Stern-plane deflection from the trim angle."),
+                 startState()})},
         {"current_drift",
          "Unpowered drift in a current, at rest over the ground at t = 0 (seed 000 §6.1): "
          "drift distance, direction, ground speed.",
@@ -297,6 +328,22 @@ ManoeuvreSpec readSpec(const DeckNode& n) {
     s.initialSpeed = num("initial_speed");
     s.hasThrust = n.has("thrust");
     s.hasRate = n.has("propeller_rate");
+    if (n.has("start")) {
+        const DeckNode g = n["start"];
+        StartState st;
+        st.state = straightState(g["u"].number(), g["depth"].number());
+        st.state(state::v) = g["v"].number();
+        st.state(state::w) = g["w"].number();
+        st.state(state::p) = g["p_deg_s"].number() * kRad;
+        st.state(state::q) = g["q_deg_s"].number() * kRad;
+        st.state(state::r) = g["r_deg_s"].number() * kRad;
+        st.state(state::phi) = g["roll_deg"].number() * kRad;
+        st.state(state::theta) = g["pitch_deg"].number() * kRad;
+        st.held.propellerRate = g.has("propeller_rate") ? g["propeller_rate"].number() : 0;
+        st.held.thrust = g.has("thrust") ? g["thrust"].number() : 0;
+        st.held.sternPlanes = g["stern_planes_deg"].number() * kRad;
+        s.start = st;
+    }
     s.initialDepth = num("depth");
     if (n.has("current")) s.current = n["current"].vec3();
     if (n.has("states")) s.states = n["states"].strings();
@@ -321,8 +368,22 @@ ManoeuvreSpec readSpec(const DeckNode& n) {
     return s;
 }
 
+// The propeller setting a node must give for the vehicle's propulsion: a thrust, or a rate.
+void requireSetting(const DeckNode& node, const VehicleConfig& vehicle) {
+    const bool direct = vehicle.propulsion.kind == Propulsion::Kind::direct;
+    const char* want = direct ? "thrust" : "propeller_rate";
+    const char* other = direct ? "propeller_rate" : "thrust";
+    if (node.has(other))
+        throw node[other].error(std::string(other) + " for a vehicle of " +
+                                    (direct ? "direct thrust" : "a rate-driven propeller"),
+                                std::string(want) + " (the vehicle's propulsion)");
+    if (!node.has(want))
+        throw node.error("no propeller setting",
+                         std::string(want) + " (the vehicle's propulsion takes it)");
+}
+
 bool startsFromTrim(const ManoeuvreSpec& s) {
-    return s.type != "current_drift" && s.type != "straight" &&
+    return s.type != "current_drift" && s.type != "straight" && !s.start &&
            !(s.type == "acceleration" && s.thrust > 0);
 }
 
@@ -528,19 +589,8 @@ ManoeuvreDeck loadManoeuvreDeck(const std::filesystem::path& file,
             throw(item.has("name") ? item["name"] : item)
                 .error("a second manoeuvre named '" + s.name + "'",
                        "unique names (set `name` on one of them)");
-        if (s.type == "straight") {
-            // the setting the vehicle's propulsion takes: a thrust, or a rate
-            const bool direct = d.vehicle.propulsion.kind == Propulsion::Kind::direct;
-            const char* want = direct ? "thrust" : "propeller_rate";
-            const char* other = direct ? "propeller_rate" : "thrust";
-            if (item.has(other))
-                throw item[other].error(std::string(other) + " for a vehicle of " +
-                                            (direct ? "direct thrust" : "a rate-driven propeller"),
-                                        std::string(want) + " (the vehicle's propulsion)");
-            if (!item.has(want))
-                throw item.error("no propeller setting",
-                                 std::string(want) + " (the vehicle's propulsion takes it)");
-        }
+        if (s.type == "straight") requireSetting(item, d.vehicle);
+        if (s.start) requireSetting(item["start"], d.vehicle);
         try {
             if (startsFromTrim(s)) {
                 const TrimState trim = trimStraightLevel(model, s.speed, s.initialDepth);
@@ -585,13 +635,17 @@ ManoeuvreOutcome runManoeuvre(const ManoeuvreDeck& deck, const ManoeuvreSpec& s)
         }
         r = accelerationFromRest(model, c, s.settings);
     } else if (s.type == "turning_circle") {
-        r = turningCircle(model, s.speed, s.rudder, s.settings, s.depth, s.headingChange);
+        r = turningCircle(model, s.speed, s.rudder, s.settings, s.depth, s.headingChange,
+                          s.start ? &*s.start : nullptr);
     } else if (s.type == "zigzag") {
-        r = zigZag(model, s.speed, s.rudder, s.checkHeading, s.settings, s.depth);
+        r = zigZag(model, s.speed, s.rudder, s.checkHeading, s.settings, s.depth,
+                   s.start ? &*s.start : nullptr);
     } else if (s.type == "vertical_trapezoid") {
-        r = verticalTrapezoid(model, s.speed, s.planes, s.checkPitch, s.planesAfter, s.settings);
+        r = verticalTrapezoid(model, s.speed, s.planes, s.checkPitch, s.planesAfter, s.settings,
+                              s.start ? &*s.start : nullptr);
     } else if (s.type == "space_spiral") {
-        r = spaceSpiral(model, s.speed, s.rudder, s.planes, s.settings);
+        r = spaceSpiral(model, s.speed, s.rudder, s.planes, s.settings,
+                        s.start ? &*s.start : nullptr);
     } else {
         r = currentDrift(model, s.settings, s.initialDepth);
     }

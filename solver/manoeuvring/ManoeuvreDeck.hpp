@@ -12,6 +12,7 @@
 #include "solver/manoeuvring/Manoeuvres.hpp"
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -42,7 +43,8 @@ struct ManoeuvreSpec {
     double thrust = 0; ///< acceleration: 0 = the trim's setting at `speed`
     double propellerRate = 0, bowPlanes = 0, initialSpeed = 0; ///< straight
     bool hasThrust = false, hasRate = false;                   ///< straight: which is held
-    double initialDepth = 0;                                   ///< current_drift, stability
+    std::optional<StartState> start; ///< a given first state instead of the trim
+    double initialDepth = 0;         ///< current_drift, stability
     Eigen::Vector3d current = Eigen::Vector3d::Zero();
     std::vector<std::string> states, inputs;
     std::vector<StepResponseSpec> stepResponses;

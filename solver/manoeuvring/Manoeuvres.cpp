@@ -35,8 +35,18 @@ TrimState trimOf(const Sample& s) {
     return t;
 }
 
-// Straight level trim as the first sample, and the commands that hold it.
-std::pair<Sample, Commands> trimmed(const SubmarineModel& model, double speed) {
+// Straight level trim as the first sample, and the commands that hold it; or the state
+// given, with its settings.
+std::pair<Sample, Commands> trimmed(const SubmarineModel& model, double speed,
+                                    const StartState* start = nullptr) {
+    if (start) {
+        Sample s;
+        s.state = start->state;
+        s.controls.sternPlanes = start->held.sternPlanes;
+        s.controls.propellerRate = start->held.propellerRate;
+        s.controls.thrust = start->held.thrust;
+        return {s, start->held};
+    }
     const TrimState trim = trimStraightLevel(model, speed);
     Sample s;
     s.state = trim.state;
@@ -139,10 +149,10 @@ ManoeuvreResult straightRun(const SubmarineModel& model, const Commands& held, d
 
 ManoeuvreResult turningCircle(const SubmarineModel& model, double speed, double rudder,
                               const SimulationSettings& settings, const DepthKeeping& depth,
-                              double headingChange) {
+                              double headingChange, const StartState* start) {
     if (headingChange < 2.5 * std::numbers::pi)
         throw ManoeuvringError("turning circle: run to at least 450 deg of heading change");
-    auto [s0, cmd] = trimmed(model, speed);
+    auto [s0, cmd] = trimmed(model, speed, start);
     cmd.rudder = rudder;
     const double psi0 = s0.state(state::psi);
     const double sigma = depth.enabled ? depthKeepingSign(model, trimOf(s0)) : 1.0;
@@ -170,8 +180,8 @@ ManoeuvreResult turningCircle(const SubmarineModel& model, double speed, double 
 
 ManoeuvreResult zigZag(const SubmarineModel& model, double speed, double rudder,
                        double checkHeading, const SimulationSettings& settings,
-                       const DepthKeeping& depth) {
-    auto [s0, cmd] = trimmed(model, speed);
+                       const DepthKeeping& depth, const StartState* start) {
+    auto [s0, cmd] = trimmed(model, speed, start);
     const double psi0 = s0.state(state::psi);
     const double sigma = depth.enabled ? depthKeepingSign(model, trimOf(s0)) : 1.0;
     double turnSign = 0; // sign of the heading change of the first turn, once known
@@ -212,8 +222,8 @@ ManoeuvreResult zigZag(const SubmarineModel& model, double speed, double rudder,
 
 ManoeuvreResult verticalTrapezoid(const SubmarineModel& model, double speed, double planes,
                                   double checkPitch, double planesAfter,
-                                  const SimulationSettings& settings) {
-    auto [s0, cmd] = trimmed(model, speed);
+                                  const SimulationSettings& settings, const StartState* start) {
+    auto [s0, cmd] = trimmed(model, speed, start);
     const double theta0 = s0.state(state::theta), z0 = s0.state(state::z);
     double switchTime = -1, switchDepth = 0, pitchSign = 0;
     auto law = [&](const Sample& s) {
@@ -248,8 +258,8 @@ ManoeuvreResult verticalTrapezoid(const SubmarineModel& model, double speed, dou
 }
 
 ManoeuvreResult spaceSpiral(const SubmarineModel& model, double speed, double rudder, double planes,
-                            const SimulationSettings& settings) {
-    auto [s0, cmd] = trimmed(model, speed);
+                            const SimulationSettings& settings, const StartState* start) {
+    auto [s0, cmd] = trimmed(model, speed, start);
     cmd.rudder = rudder;
     cmd.sternPlanes += planes;
     ManoeuvreResult r;

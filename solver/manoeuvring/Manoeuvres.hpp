@@ -32,6 +32,14 @@ struct DepthKeeping {
     double maxPitch = 10 * std::numbers::pi / 180; ///< rad (10°)
 };
 
+/// A given first state for a manoeuvre instead of the straight level trim: the 12 states
+/// of SubmarineModel and the settings held (propeller rate or thrust; the stern planes'
+/// angle, about which depth keeping and the planes' commands act).
+struct StartState {
+    Eigen::VectorXd state;
+    Commands held;
+};
+
 struct ManoeuvreResult {
     History history;
     Metrics metrics;
@@ -55,13 +63,14 @@ ManoeuvreResult straightRun(const SubmarineModel& model, const Commands& held, d
 /// speed, turn rate and drift angle (seed 000 §5.2).
 ManoeuvreResult turningCircle(const SubmarineModel& model, double speed, double rudder,
                               const SimulationSettings& settings, const DepthKeeping& depth = {},
-                              double headingChange = 12.566370614359172);
+                              double headingChange = 12.566370614359172,
+                              const StartState* start = nullptr);
 
 /// Horizontal zig-zag δ/ψ (seed 000 §5.3: 10/10, 20/20): first and second overshoot,
 /// period, time to the first reversal.
 ManoeuvreResult zigZag(const SubmarineModel& model, double speed, double rudder,
                        double checkHeading, const SimulationSettings& settings,
-                       const DepthKeeping& depth = {});
+                       const DepthKeeping& depth = {}, const StartState* start = nullptr);
 
 /// Vertical trapezoid (seed 000 §5.4): stern planes to `planes` [rad] (the deck's dive
 /// sign) until the pitch has changed by `checkPitch` [rad], then to `planesAfter`
@@ -69,12 +78,13 @@ ManoeuvreResult zigZag(const SubmarineModel& model, double speed, double rudder,
 /// overshoots and the depth change at the end.
 ManoeuvreResult verticalTrapezoid(const SubmarineModel& model, double speed, double planes,
                                   double checkPitch, double planesAfter,
-                                  const SimulationSettings& settings);
+                                  const SimulationSettings& settings,
+                                  const StartState* start = nullptr);
 
 /// Space spiral (seed 000 §5.5): rudder and stern planes held; over the last full turn,
 /// the horizontal diameter and the depth change per turn.
 ManoeuvreResult spaceSpiral(const SubmarineModel& model, double speed, double rudder, double planes,
-                            const SimulationSettings& settings);
+                            const SimulationSettings& settings, const StartState* start = nullptr);
 
 /// Unpowered drift in the model's current from rest over the ground (seed 000 §6.1):
 /// drift distance, direction (deg from north, clockwise) and speed over the ground.

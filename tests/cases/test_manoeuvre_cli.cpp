@@ -427,3 +427,46 @@ TEST(ManoeuvreCli, StraightRunSettlesAtTheTrimSpeed) {
         EXPECT_FALSE(fs::exists(bad / "out")) << what;
     }
 }
+
+// A manoeuvre from a given state: seed 000's trim written as the start gives the turn from
+// the trim (to the rounding of the trim's tiny pitch and planes); a start already turning
+// gives another turn; a start without the propeller setting is refused at it.
+TEST(ManoeuvreCli, ManoeuvreStartsFromAGivenState) {
+    const std::string vehicle = (kCase / "vehicle.yaml").string();
+    const SubmarineModel model(loadVehicle(vehicle));
+    const TrimState trim = trimStraightLevel(model, 2.5);
+    auto turn = [&](const std::string& name, const std::string& start, int expectExit = 0,
+                    const std::string& key = "tactical_diameter_m") {
+        const fs::path dir = freshDir("start-" + name);
+        std::ofstream(dir / "deck.yaml")
+            << "vehicle: " << vehicle
+            << "\nmanoeuvres:\n  - {type: turning_circle, speed: 2.5, rudder_deg: 20" << start
+            << "}\noutput: {directory: out, plots: false}\n";
+        const auto r = runFreerun("manoeuvre " + (dir / "deck.yaml").string());
+        EXPECT_EQ(r.exitCode, expectExit) << r.output;
+        if (expectExit != 0) return std::make_pair(0.0, r.output);
+        return std::make_pair(
+            metric(freerun::testing::readJson(dir / "out" / "summary.json"), "turning_circle", key),
+            r.output);
+    };
+    const double fromTrim = turn("trim", "").first;
+    const std::string thrust = io::formatNumber(trim.controls.thrust);
+    const double given = turn("given", ", start: {u: 2.5, thrust: " + thrust + "}").first;
+    EXPECT_NEAR(given, fromTrim, 1e-6 * fromTrim);
+    // from 1.5 m/s, already yawing at 2 deg/s against the rudder: the first quarter turn
+    // (the advance) is another
+    const double advance = turn("trim-advance", "", 0, "advance_m").first;
+    const double slower =
+        turn("slower", ", start: {u: 1.5, r_deg_s: -2, thrust: " + thrust + "}", 0, "advance_m")
+            .first;
+    EXPECT_GT(std::abs(slower / advance - 1), 0.005) << slower << " against " << advance;
+    // the history starts at the state given
+    const io::CsvTable h = io::readCsv(fs::path(FREERUN_BINARY_DIR) / "manoeuvre_cli" /
+                                       "start-slower" / "out" / "turning_circle.csv");
+    EXPECT_EQ(h.rows.front()[h.column("u")], 1.5);
+    EXPECT_EQ(h.rows.front()[h.column("r_deg_s")], -2);
+    EXPECT_EQ(h.rows.front()[h.column("thrust")], trim.controls.thrust);
+    const auto [_, message] = turn("bad", ", start: {u: 2.5}", 2);
+    EXPECT_NE(message.find("manoeuvres.0.start"), std::string::npos) << message;
+    EXPECT_NE(message.find("thrust"), std::string::npos) << message;
+}
